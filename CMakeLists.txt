@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_ext_poisson_segmentation VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CGAL_EXT_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(CGAL_EXT_BUILD_EXAMPLES "Build the example programs" ON)
+option(CGAL_EXT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+# CGAL's own CMake scripts otherwise override the build type.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "Eigen 3 is required (Debian: libeigen3-dev)")
+endif()
+find_package(Boost 1.74 REQUIRED)
+
+# The header-only library.
+add_library(CGAL_ext INTERFACE)
+add_library(CGAL_ext::CGAL_ext ALIAS CGAL_ext)
+target_include_directories(CGAL_ext INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(CGAL_ext INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_compile_features(CGAL_ext INTERFACE cxx_std_17)
+
+# CGAL's sample meshes from Debian's libcgal-demo, unpacked for tests, examples and benchmarks.
+include(cmake/CGALSampleMeshes.cmake)
+
+add_subdirectory(src)
+if(CGAL_EXT_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CGAL_EXT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(CGAL_EXT_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+install(DIRECTORY include/CGAL_ext DESTINATION include)

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The regular grid of cubic voxels on which the Poisson equation is solved.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_VOXEL_GRID_H
+#define CGAL_EXT_POISSON_SEGMENTATION_VOXEL_GRID_H
+
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// A box of `nx * ny * nz` cubic voxels of edge `h` whose lowest corner is `origin`, with one
+/// inside flag per voxel. Voxel (i, j, k) has index `i + nx * (j + ny * k)` and centre
+/// `origin + h * (i + 1/2, j + 1/2, k + 1/2)`.
+class Voxel_grid
+{
+public:
+  /// Voxels of margin kept outside the bounding box on every side, so that the border
+  /// of the grid is outside and the Dirichlet condition U = 0 holds there.
+  static constexpr int margin = 2;
+
+  Voxel_grid() = default;
+
+  /// The grid over the box [lo, hi] with `resolution` voxels along its longest side,
+  /// `margin` of them on each end. Throws `Invalid_input_error` for a box of no extent,
+  /// a resolution below 8, or more than `maximum_voxels` voxels.
+  Voxel_grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int resolution,
+             double maximum_voxels = defaults::maximum_voxels)
+  {
+    if(resolution < 8)
+      throw Invalid_input_error("voxel resolution must be at least 8, got " + std::to_string(resolution));
+    double longest = 0;
+    for(int a = 0; a < 3; ++a) {
+      if(!(std::isfinite(lo[a]) && std::isfinite(hi[a])))
+        throw Invalid_input_error("the mesh has non-finite coordinates");
+      longest = (std::max)(longest, hi[a] - lo[a]);
+    }
+    if(!(longest > 0))
+      throw Invalid_input_error("the mesh has no extent (all points coincide)");
+    m_h = longest / (resolution - 2 * margin);
+    double total = 1;
+    for(int a = 0; a < 3; ++a) {
+      const double extent = hi[a] - lo[a];
+      // The small slack keeps the longest side at exactly `resolution` despite rounding.
+      const int inner = (std::max)(1, static_cast<int>(std::ceil(extent / m_h - 1e-9)));
+      m_n[a] = inner + 2 * margin;
+      m_origin[a] = 0.5 * (lo[a] + hi[a]) - 0.5 * m_n[a] * m_h;
+      total *= m_n[a];
+    }
+    if(total > maximum_voxels)
+      throw Invalid_input_error("a grid of " + std::to_string(m_n[0]) + "x" + std::to_string(m_n[1]) + "x" +
+                                std::to_string(m_n[2]) + " voxels exceeds the limit of " +
+                                std::to_string(static_cast<long long>(maximum_voxels)) +
+                                " voxels (lower the voxel resolution or raise maximum_voxels)");
+    m_inside.assign(static_cast<std::size_t>(total), 0);
+  }
+
+  int size(int axis) const { return m_n[axis]; }
+  const std::array<int, 3>& sizes() const { return m_n; }
+  std::size_t number_of_voxels() const { return m_inside.size(); }
+  double voxel_size() const { return m_h; }
+  const std::array<double, 3>& origin() const { return m_origin; }
+
+  std::size_t index(int i, int j, int k) const
+  {
+    return static_cast<std::size_t>(i) +
+           static_cast<std::size_t>(m_n[0]) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(m_n[1]) * k);
+  }
+
+  /// Coordinate of the centre of the voxels of index `i` along `axis`.
+  double centre(int axis, int i) const { return m_origin[axis] + (i + 0.5) * m_h; }
+
+  /// Index along `axis` of the voxel that contains coordinate `x`, clamped to the grid.
+  int cell(int axis, double x) const
+  {
+    const double t = std::floor((x - m_origin[axis]) / m_h);
+    if(!(t >= 0)) return 0;
+    if(t >= m_n[axis]) return m_n[axis] - 1;
+    return static_cast<int>(t);
+  }
+
+  bool is_inside(std::size_t v) const { return m_inside[v] != 0; }
+  bool is_inside(int i, int j, int k) const { return m_inside[index(i, j, k)] != 0; }
+  void set_inside(std::size_t v, bool inside) { m_inside[v] = inside ? 1 : 0; }
+  const std::vector<std::uint8_t>& inside_flags() const { return m_inside; }
+  std::vector<std::uint8_t>& inside_flags() { return m_inside; }
+
+  std::size_t number_of_inside_voxels() const
+  {
+    std::size_t n = 0;
+    for(std::uint8_t b : m_inside) n += b;
+    return n;
+  }
+
+  /// Volume of the inside voxels, in mesh units.
+  double inside_volume() const { return number_of_inside_voxels() * m_h * m_h * m_h; }
+
+private:
+  std::array<int, 3> m_n = {{0, 0, 0}};
+  std::array<double, 3> m_origin = {{0, 0, 0}};
+  double m_h = 0;
+  std::vector<std::uint8_t> m_inside;
+};
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_VOXEL_GRID_H

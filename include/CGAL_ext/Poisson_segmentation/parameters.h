@@ -1,0 +1,145 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Named parameters of the Poisson segmentation package, in the style of CGAL's.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_PARAMETERS_H
+#define CGAL_EXT_POISSON_SEGMENTATION_PARAMETERS_H
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <stdexcept>
+#include <string>
+
+namespace CGAL_ext {
+
+/// How inside voxels are found (see `voxelize()`).
+enum class Voxelizer {
+  /// Ray parity: one ray per grid column through one `CGAL::AABB_tree`. Exact for closed meshes.
+  AABB_RAY_PARITY,
+  /// The paper's depth-buffer method (Karabassi et al. 1999, paper Eq. 5): inside the first and
+  /// last surface hit along all three axes. Over-fills concavities that no axis sees.
+  Z_BUFFER,
+  /// `CGAL::Side_of_triangle_mesh` voxel by voxel: slow, the reference for tests.
+  SIDE_OF_TRIANGLE_MESH
+};
+
+/// How the discrete Poisson equation is solved (see `solve_poisson()`).
+enum class Poisson_solver {
+  /// Conjugate gradients preconditioned by one geometric multigrid V-cycle, matrix-free.
+  MULTIGRID,
+  /// Plain matrix-free conjugate gradients (the 7-point stencil has a constant diagonal, so
+  /// Jacobi preconditioning is the identity).
+  CONJUGATE_GRADIENT,
+  /// The paper's method: sparse Cholesky (`Eigen::SimplicialLDLT`) of the assembled matrix.
+  CHOLESKY
+};
+
+/// Thrown by the library for input it cannot process (empty mesh, non-finite coordinates,
+/// non-triangle faces where triangles are needed, no inside voxel, a grid too large).
+class Invalid_input_error : public std::invalid_argument
+{
+public:
+  explicit Invalid_input_error(const std::string& what) : std::invalid_argument(what) {}
+};
+
+/// Filled by the functions that accept the `statistics` named parameter.
+struct Poisson_signature_statistics
+{
+  int grid_size[3] = {0, 0, 0};        ///< voxels along x, y and z
+  double voxel_size = 0;               ///< edge length h of a voxel, in mesh units
+  std::size_t inside_voxels = 0;       ///< voxels whose centre is inside the mesh
+  int solver_iterations = 0;           ///< iterations of the iterative solvers (0 for Cholesky)
+  double solver_relative_residual = 0; ///< ||b - A u|| / ||b|| reached
+  double max_potential = 0;            ///< maximum of U in grid units (h = 1)
+  double seconds_voxelize = 0;         ///< wall-clock time of the voxelization
+  double seconds_solve = 0;            ///< wall-clock time of the Poisson solve
+  double seconds_signature = 0;        ///< wall-clock time of the face signature
+};
+
+namespace internal_np {
+
+// Tags of the package's own named parameters.
+enum voxel_resolution_t { voxel_resolution };
+enum voxelizer_t { voxelizer };
+enum poisson_solver_t { poisson_solver };
+enum solver_tolerance_t { solver_tolerance };
+enum signature_ring_t { signature_ring };
+enum statistics_t { statistics };
+enum maximum_voxels_t { maximum_voxels };
+
+// Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
+template <typename A, typename T, typename Tag>
+CGAL::Named_function_parameters<T, Tag, A>
+combine_parameters(const A& a, const CGAL::Named_function_parameters<T, Tag, CGAL::internal_np::No_property>& b)
+{
+  return CGAL::Named_function_parameters<T, Tag, A>(b.v, a);
+}
+
+template <typename A, typename T, typename Tag, typename Base>
+auto combine_parameters(const A& a, const CGAL::Named_function_parameters<T, Tag, Base>& b)
+{
+  auto rest = combine_parameters(a, static_cast<const Base&>(b));
+  return CGAL::Named_function_parameters<T, Tag, decltype(rest)>(b.v, rest);
+}
+
+/// Combines two lists of named parameters (CGAL's and the package's) into one:
+/// `CGAL_ext::parameters::voxel_resolution(96) | CGAL::parameters::vertex_point_map(vpm)`.
+/// Found by argument-dependent lookup when either side holds one of the package's parameters.
+template <typename T1, typename Tag1, typename Base1, typename T2, typename Tag2, typename Base2>
+auto operator|(const CGAL::Named_function_parameters<T1, Tag1, Base1>& a,
+               const CGAL::Named_function_parameters<T2, Tag2, Base2>& b)
+{
+  return combine_parameters(a, b);
+}
+
+} // namespace internal_np
+
+namespace parameters {
+
+using CGAL::parameters::choose_parameter;
+using CGAL::parameters::default_values;
+using CGAL::parameters::get_parameter;
+using internal_np::operator|;
+
+/// Combines two lists of named parameters; the same as `a | b`.
+template <typename A, typename B>
+auto combine(const A& a, const B& b)
+{
+  return internal_np::combine_parameters(a, b);
+}
+
+#define CGAL_EXT_NAMED_PARAMETER(NAME)                                                  \
+  template <typename T>                                                                 \
+  CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)        \
+  {                                                                                     \
+    return CGAL::Named_function_parameters<T, internal_np::NAME##_t>(value);            \
+  }
+
+CGAL_EXT_NAMED_PARAMETER(voxel_resolution)
+CGAL_EXT_NAMED_PARAMETER(voxelizer)
+CGAL_EXT_NAMED_PARAMETER(poisson_solver)
+CGAL_EXT_NAMED_PARAMETER(solver_tolerance)
+CGAL_EXT_NAMED_PARAMETER(signature_ring)
+CGAL_EXT_NAMED_PARAMETER(statistics)
+CGAL_EXT_NAMED_PARAMETER(maximum_voxels)
+
+#undef CGAL_EXT_NAMED_PARAMETER
+
+} // namespace parameters
+
+/// Defaults of the named parameters, in one place.
+namespace defaults {
+/// Voxels along the bounding box's longest side. Chosen on the PSB development split (README).
+constexpr int voxel_resolution = 64;
+constexpr Voxelizer voxelizer = Voxelizer::AABB_RAY_PARITY;
+constexpr Poisson_solver poisson_solver = Poisson_solver::MULTIGRID;
+/// Relative residual ||b - A u|| / ||b|| every solver reaches.
+constexpr double solver_tolerance = 1e-6;
+/// k of the paper's k-ring maximum (Eq. 6).
+constexpr int signature_ring = 2;
+/// Grids with more voxels are refused up front (about 9 bytes per voxel plus ~120 per inside voxel).
+constexpr double maximum_voxels = 1.2e9;
+} // namespace defaults
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_PARAMETERS_H
