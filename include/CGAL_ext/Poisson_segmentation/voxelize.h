@@ -32,8 +32,11 @@ struct Projected_triangle
 {
   std::array<double, 3> u, v, depth;
   bool degenerate; // the triangle is parallel to the axis: its projection has no area
+  int axis;
+  std::array<std::size_t, 3> vertices; // as given, before the counterclockwise reordering
 
-  Projected_triangle(const Mesh_geometry& g, const std::array<std::size_t, 3>& t, int axis)
+  Projected_triangle(const Mesh_geometry& g, const std::array<std::size_t, 3>& t, int projection_axis)
+    : axis(projection_axis), vertices(t)
   {
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
     for(int i = 0; i < 3; ++i) {
@@ -90,6 +93,22 @@ struct Projected_triangle
     return true;
   }
 
+  // Exactly whether point p lies beyond the triangle's plane along +axis: the sign of
+  // orient3d(a, b, c, p) equals that of the normal's axis component (the sign of the projected
+  // orientation of a, b, c as given). A point on the plane is not beyond it.
+  bool is_beyond(const Mesh_geometry& g, const std::array<double, 3>& p) const
+  {
+    using K = Voxelizer_kernel;
+    auto point = [&g](std::size_t i) { return K::Point_3(g.points[i][0], g.points[i][1], g.points[i][2]); };
+    const CGAL::Orientation side = CGAL::orientation(point(vertices[0]), point(vertices[1]), point(vertices[2]),
+                                                     K::Point_3(p[0], p[1], p[2]));
+    if(side == CGAL::COPLANAR) return false;
+    const int a = (axis + 1) % 3, b = (axis + 2) % 3;
+    using P = K::Point_2;
+    auto q = [&](std::size_t i) { return P(g.points[vertices[i]][a], g.points[vertices[i]][b]); };
+    return side == CGAL::orientation(q(0), q(1), q(2));
+  }
+
   // Depth along the axis of the triangle's plane at (pu, pv), by barycentric interpolation.
   double depth_at(double pu, double pv) const
   {
@@ -139,7 +158,9 @@ inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
   const int nx = grid.size(0), ny = grid.size(1), nz = grid.size(2);
   const double x_start = grid.origin()[0] - grid.voxel_size();
   std::vector<Triangle_list::const_iterator> hit_primitives;
-  std::vector<double> crossings;
+  std::vector<std::pair<double, std::size_t>> crossings; // depth, triangle
+  // Interpolated depths are inexact: a voxel centre this close to one is decided exactly.
+  const double tie = 1e-6 * grid.voxel_size();
   for(int k = 0; k < nz; ++k) {
     const double z = grid.centre(2, k);
     for(int j = 0; j < ny; ++j) {
@@ -149,8 +170,8 @@ inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
       tree.all_intersected_primitives(K::Ray_3(K::Point_3(x_start, y, z), K::Vector_3(1, 0, 0)),
                                       std::back_inserter(hit_primitives));
       for(auto it : hit_primitives) {
-        const auto& pt = projected[static_cast<std::size_t>(it - tree_triangles.cbegin())];
-        if(pt.covers_half_open(y, z)) crossings.push_back(pt.depth_at(y, z));
+        const std::size_t t = static_cast<std::size_t>(it - tree_triangles.cbegin());
+        if(projected[t].covers_half_open(y, z)) crossings.emplace_back(projected[t].depth_at(y, z), t);
       }
       if(crossings.size() < 2) continue;
       std::sort(crossings.begin(), crossings.end());
@@ -158,7 +179,12 @@ inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
       std::size_t c = 0;
       for(int i = 0; i < nx; ++i) {
         const double x = grid.centre(0, i);
-        while(c < crossings.size() && crossings[c] < x) ++c;
+        auto passed = [&](const std::pair<double, std::size_t>& crossing) {
+          if(crossing.first < x - tie) return true;
+          if(crossing.first > x + tie) return false;
+          return projected[crossing.second].is_beyond(geometry, {{x, y, z}});
+        };
+        while(c < crossings.size() && passed(crossings[c])) ++c;
         if(c % 2 == 1 && c < crossings.size()) grid.set_inside(grid.index(i, j, k), true);
       }
     }

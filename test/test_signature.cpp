@@ -1,0 +1,158 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 3: the face signature's invariances and its meaning on shapes with known parts.
+
+#include "test_support.h"
+
+#include <CGAL_ext/poisson_shape_signature.h>
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Polygon_mesh_processing/transform.h>
+
+#include <map>
+
+using namespace test_support;
+namespace P = CGAL_ext::parameters;
+
+namespace {
+
+template <typename NP>
+std::vector<double> signature(const Mesh& m, const NP& np)
+{
+  Mesh copy = m;
+  auto map = copy.add_property_map<Mesh::Face_index, double>("f:poisson_signature", 0.0).first;
+  CGAL_ext::poisson_shape_signature(copy, map, np);
+  std::vector<double> w;
+  for(auto f : copy.faces()) w.push_back(map[f]);
+  return w;
+}
+
+std::vector<double> signature(const Mesh& m) { return signature(m, CGAL::parameters::default_values()); }
+
+Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
+{
+  Mesh r = m;
+  CGAL::Polygon_mesh_processing::transform(t, r);
+  return r;
+}
+
+Kernel::Aff_transformation_3 rotation(double ax, double ay)
+{
+  const double cx = std::cos(ax), sx = std::sin(ax), cy = std::cos(ay), sy = std::sin(ay);
+  // R = Ry * Rx
+  return Kernel::Aff_transformation_3(cy, sy * sx, sy * cx, 0, cx, -sx, -sy, cy * sx, cy * cx);
+}
+
+} // namespace
+
+TEST(Signature, InvariantUnderRotationAndTranslation)
+{
+  std::vector<Mesh> meshes = {to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5)))};
+  Mesh elephant;
+  if(read_sample_mesh("elephant.off", elephant)) meshes.push_back(elephant);
+  // The thin limbs of the generated shape (2 to 4 voxels across) vary most with the grid.
+  const double bound[2] = {0.9, 0.95};
+  for(std::size_t i = 0; i < meshes.size(); ++i) {
+    const Mesh& m = meshes[i];
+    const auto w = signature(m);
+    const auto moved = transformed(m, Kernel::Aff_transformation_3(CGAL::TRANSLATION, Kernel::Vector_3(3.1, -7.3, 0.77)));
+    EXPECT_GT(correlation(w, signature(moved)), 0.99);
+    for(const auto& angles : {std::make_pair(0.3, 0.5), std::make_pair(1.1, -0.7), std::make_pair(0.785398, 0.615)}) {
+      const auto rotated = transformed(m, rotation(angles.first, angles.second));
+      EXPECT_GT(correlation(w, signature(rotated)), bound[i]) << m.number_of_faces() << " faces, " << angles.first << ", " << angles.second;
+    }
+  }
+}
+
+TEST(Signature, ScalesWithTheSquareOfTheMesh)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(3)));
+  const auto w = signature(m);
+  // Scaling by a power of two is exact in floating point: the same voxels, U in grid units
+  // unchanged, the signature times s^2 exactly.
+  for(double s : {2.0, 0.125}) {
+    const auto ws = signature(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, s)));
+    ASSERT_EQ(ws.size(), w.size());
+    for(std::size_t f = 0; f < w.size(); ++f) ASSERT_DOUBLE_EQ(ws[f], s * s * w[f]) << f;
+  }
+  // Any other factor: the same up to voxel centres within rounding of the surface.
+  const double s = 3.7;
+  const auto ws = signature(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, s)));
+  std::size_t off = 0;
+  for(std::size_t f = 0; f < w.size(); ++f) off += std::abs(ws[f] - s * s * w[f]) > 1e-9 * s * s * w[f];
+  EXPECT_LE(off, w.size() / 1000);
+}
+
+TEST(Signature, ThickPartsAboveThinParts)
+{
+  const auto shape = CGAL_ext::make_standard_articulated_shape(6);
+  const auto soup = CGAL_ext::make_articulated_shape_mesh(shape);
+  const auto w = signature(to_mesh(soup));
+  std::map<int, std::pair<double, int>> per_part;
+  for(std::size_t f = 0; f < w.size(); ++f) {
+    per_part[soup.labels[f]].first += w[f];
+    per_part[soup.labels[f]].second += 1;
+  }
+  ASSERT_EQ(per_part.size(), shape.limbs.size() + 1);
+  auto mean = [&](int part) { return per_part[part].first / per_part[part].second; };
+  int thinnest = 1, thickest = 1;
+  for(int l = 1; l <= static_cast<int>(shape.limbs.size()); ++l) {
+    EXPECT_GT(mean(0), 1.5 * mean(l)) << "limb " << l;
+    if(shape.limbs[l - 1].radius < shape.limbs[thinnest - 1].radius) thinnest = l;
+    if(shape.limbs[l - 1].radius > shape.limbs[thickest - 1].radius) thickest = l;
+  }
+  EXPECT_GT(mean(thickest), 1.5 * mean(thinnest));
+}
+
+TEST(Signature, WiderRingNeverLowers)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4)));
+  std::vector<double> previous = signature(m, P::signature_ring(0));
+  for(int k = 1; k <= 3; ++k) {
+    const auto w = signature(m, P::signature_ring(k));
+    for(std::size_t f = 0; f < w.size(); ++f) ASSERT_GE(w[f], previous[f]);
+    previous = w;
+  }
+  // With the paper's k = 2 every face of this shape reaches an inside voxel.
+  for(double x : signature(m)) EXPECT_GT(x, 0.0);
+}
+
+TEST(Signature, GenericOverMeshTypesAndParameters)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4), 0.08));
+  CGAL_ext::Poisson_signature_statistics stats;
+  const auto w = signature(m, P::voxel_resolution(48) | P::statistics(&stats));
+  EXPECT_EQ(std::max({stats.grid_size[0], stats.grid_size[1], stats.grid_size[2]}), 48);
+  EXPECT_GT(stats.inside_voxels, 1000u);
+  EXPECT_LE(stats.solver_relative_residual, CGAL_ext::defaults::solver_tolerance);
+
+  // Polyhedron_3 with a dynamic face property map: the same values in the same face order.
+  CGAL::Polyhedron_3<Kernel> poly;
+  CGAL::copy_face_graph(m, poly);
+  std::map<CGAL::Polyhedron_3<Kernel>::Face_handle, double> values;
+  CGAL_ext::poisson_shape_signature(poly, boost::make_assoc_property_map(values), P::voxel_resolution(48));
+  std::size_t f = 0;
+  for(auto fh : faces(poly)) EXPECT_DOUBLE_EQ(values[fh], w[f++]);
+
+  // All solvers and the exact voxelizers give the same signature to solver accuracy.
+  for(auto solver : {CGAL_ext::Poisson_solver::CHOLESKY, CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT}) {
+    const auto ws = signature(m, P::voxel_resolution(48) | P::poisson_solver(solver));
+    EXPECT_GT(correlation(w, ws), 0.999999);
+  }
+  const auto wo = signature(m, P::voxel_resolution(48) | P::voxelizer(CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH));
+  for(std::size_t i = 0; i < w.size(); ++i) EXPECT_DOUBLE_EQ(w[i], wo[i]);
+}
+
+TEST(Signature, BadParametersThrow)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}}));
+  EXPECT_THROW(signature(m, P::signature_ring(-1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(signature(m, P::solver_tolerance(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(signature(m, P::voxel_resolution(3)), CGAL_ext::Invalid_input_error);
+  // A flat square has no volume: no inside voxel.
+  CGAL_ext::Triangle_soup flat;
+  flat.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}};
+  flat.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
+  EXPECT_THROW(signature(to_mesh(flat)), CGAL_ext::Invalid_input_error);
+}

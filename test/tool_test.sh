@@ -1,0 +1,86 @@
+#!/usr/bin/env bash
+# The command-line tool's contract: exit codes, messages, outputs in the input's face order,
+# quads, and no partial output on failure. Usage: tool_test.sh TOOL [SAMPLE_MESH_DIR]
+set -u
+tool=$1
+meshes=${2:-}
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+check() { # check NAME EXPECTED_STATUS command...
+  local name=$1 expected=$2
+  shift 2
+  "$@" >"$work/out" 2>"$work/err"
+  local status=$?
+  if [ "$status" -eq "$expected" ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+    echo "FAIL: $name: exit $status, expected $expected"
+    cat "$work/err"
+  fi
+}
+expect() { # expect NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+
+check "help" 0 "$tool" --help
+expect "help text" grep -q -- "--voxelizer" "$work/out"
+check "unknown option" 2 "$tool" --frobnicate
+expect "unknown option message" grep -q "unknown option" "$work/err"
+check "bad resolution" 2 "$tool" --resolution abc
+check "bad voxelizer" 2 "$tool" --voxelizer magic
+check "missing value" 2 "$tool" --ring
+check "missing file" 1 "$tool" "$work/none.off"
+expect "missing file message" grep -q "no such file" "$work/err"
+check "directory" 1 "$tool" "$work"
+printf 'this is not a mesh\n\x01\x02\x03' >"$work/garbage.off"
+check "garbage" 1 "$tool" "$work/garbage.off"
+printf 'OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n' >"$work/truncated.off"
+check "truncated" 1 "$tool" "$work/truncated.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n' >"$work/range.off"
+check "index out of range" 1 "$tool" "$work/range.off"
+printf 'OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n' >"$work/flat.off"
+check "no volume, output asked" 1 "$tool" --signature "$work/flat.sig" "$work/flat.off"
+expect "no partial output" test ! -e "$work/flat.sig"
+
+# A cube of six quads: triangulated on reading, one output line per input face.
+cat >"$work/cube.off" <<'CUBE'
+OFF
+8 6 0
+0 0 0
+1 0 0
+1 1 0
+0 1 0
+0 0 1
+1 0 1
+1 1 1
+0 1 1
+4 0 3 2 1
+4 4 5 6 7
+4 0 1 5 4
+4 2 3 7 6
+4 1 2 6 5
+4 0 4 7 3
+CUBE
+check "quads" 0 "$tool" --signature "$work/cube.sig" --ply "$work/cube.ply" --json "$work/cube.off"
+expect "one line per quad" test "$(wc -l <"$work/cube.sig")" -eq 6
+expect "json fields" grep -q '"faces": 6.*"resolution": 64.*"inside_voxels": [1-9].*"seconds": {"total"' "$work/out"
+expect "ply faces" grep -q "element face 6" "$work/cube.ply"
+check "unwritable output" 1 "$tool" --signature /nonexistent/dir/x.sig "$work/cube.off"
+
+check "generated shape" 0 "$tool" --json
+if [ -n "$meshes" ] && [ -f "$meshes/elephant.off" ]; then
+  for v in aabb zbuffer side-of-mesh; do
+    check "elephant $v" 0 "$tool" --voxelizer "$v" --signature "$work/e_$v.sig" "$meshes/elephant.off"
+  done
+  expect "one line per face" test "$(wc -l <"$work/e_aabb.sig")" -eq "$(sed -n 2p "$meshes/elephant.off" | awk '{print $2}')"
+  expect "aabb equals side-of-mesh" cmp -s "$work/e_aabb.sig" "$work/e_side-of-mesh.sig"
+  check "elephant deterministic" 0 "$tool" --signature "$work/e_again.sig" "$meshes/elephant.off"
+  expect "same output twice" cmp -s "$work/e_aabb.sig" "$work/e_again.sig"
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
