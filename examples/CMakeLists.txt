@@ -1,1 +1,11 @@
-
+# One small program per stage; each runs on CGAL's elephant when given no mesh.
+if(CGAL_EXT_SAMPLE_MESH_DIR)
+  set(_default_mesh "${CGAL_EXT_SAMPLE_MESH_DIR}/elephant.off")
+else()
+  set(_default_mesh "elephant.off")
+endif()
+foreach(example voxelize_mesh shape_signature)
+  add_executable(${example} ${example}.cpp)
+  target_link_libraries(${example} PRIVATE CGAL_ext::CGAL_ext)
+  target_compile_definitions(${example} PRIVATE CGAL_EXT_DEFAULT_MESH="${_default_mesh}")
+endforeach()
