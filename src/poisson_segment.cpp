@@ -5,12 +5,15 @@
 #include "mesh_io.h"
 
 #include <CGAL_ext/Poisson_segmentation/generated_shapes.h>
-#include <CGAL_ext/poisson_shape_signature.h>
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
+#include <cmath>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,18 +23,29 @@ namespace {
 const char* const usage_text =
     "usage: poisson_segment [options] [MESH]\n"
     "\n"
-    "Computes the Poisson shape signature (Pan, Chen and Liu 2009) of MESH (OFF, OBJ, PLY or STL;\n"
-    "non-triangle faces are triangulated, outputs stay per input face). Without MESH, a generated\n"
-    "torso with five limbs is used.\n"
+    "Segments MESH (OFF, OBJ, PLY or STL; non-triangle faces are triangulated, outputs stay per\n"
+    "input face) into parts by the Poisson equation (Pan, Chen and Liu 2009). Without MESH, a\n"
+    "generated torso with five limbs is used.\n"
     "\n"
-    "options:\n"
+    "segmentation:\n"
+    "  --method poisson|gorelick|sdf  the paper's recursive decomposition (default), Gorelick's 60%\n"
+    "                        baseline, or CGAL's segmentation_via_sdf_values at CGAL's defaults\n"
+    "  --strategy all-branches|paper  test every branch (default) or stop at the first failed test\n"
+    "  --exit-threshold T    w_diff needed to cut a part (default 0.3; 0.4 with --strategy paper)\n"
+    "  --min-part-size F     merge parts under this fraction of the faces (default 0.01)\n"
+    "  --no-refine           skip the graph-cut boundary refinement\n"
+    "  --band B              refinement band half-width, times sqrt(part area) (default 0.3)\n"
+    "  --seg FILE            write one 0-based label per line, in the input's face order\n"
+    "\n"
+    "signature:\n"
     "  --voxelizer aabb|zbuffer|side-of-mesh  inside test (default aabb: ray parity, AABB tree)\n"
     "  --resolution N        voxels along the longest side of the bounding box (default 64)\n"
     "  --solver multigrid|cg|cholesky  Poisson solver (default multigrid: MG-preconditioned CG)\n"
     "  --tolerance T         relative residual of the iterative solvers (default 1e-6)\n"
     "  --ring K              k of the k-ring voxel maximum (default 2)\n"
     "  --signature FILE      write one signature value per line, in the input's face order\n"
-    "  --ply FILE            write the mesh with faces coloured by signature\n"
+    "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only)\n"
+    "  --signature-only      compute the signature only, no segmentation\n"
     "  --json                print one JSON object with counts and stage times on stdout\n"
     "  --help                print this help\n"
     "\n"
@@ -52,8 +66,16 @@ struct Options
   std::string solver_name = "multigrid";
   double tolerance = CGAL_ext::defaults::solver_tolerance;
   int ring = CGAL_ext::defaults::signature_ring;
-  std::string signature_file, ply_file;
+  std::string signature_file, ply_file, seg_file;
   bool json = false;
+  bool signature_only = false;
+  std::string method = "poisson";
+  CGAL_ext::Decomposition_strategy strategy = CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
+  std::string strategy_name = "all-branches";
+  double exit_threshold = -1; // the strategy's default
+  double min_part_size = CGAL_ext::defaults::min_part_size;
+  double band = CGAL_ext::defaults::refinement_band;
+  bool refine = true;
 };
 
 int parse_int(const std::string& flag, const std::string& value, int lo, int hi)
@@ -122,6 +144,27 @@ Options parse(int argc, char** argv)
       o.ply_file = value();
     } else if(a == "--json") {
       o.json = true;
+    } else if(a == "--seg") {
+      o.seg_file = value();
+    } else if(a == "--signature-only") {
+      o.signature_only = true;
+    } else if(a == "--method") {
+      o.method = value();
+      if(o.method != "poisson" && o.method != "gorelick" && o.method != "sdf")
+        throw Usage_error("--method takes poisson, gorelick or sdf, got '" + o.method + "'");
+    } else if(a == "--strategy") {
+      o.strategy_name = value();
+      if(o.strategy_name == "all-branches") o.strategy = CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
+      else if(o.strategy_name == "paper") o.strategy = CGAL_ext::Decomposition_strategy::PAPER;
+      else throw Usage_error("--strategy takes all-branches or paper, got '" + o.strategy_name + "'");
+    } else if(a == "--exit-threshold") {
+      o.exit_threshold = parse_double(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--min-part-size") {
+      o.min_part_size = parse_double(a, value(), -1e-300, 1);
+    } else if(a == "--band") {
+      o.band = parse_double(a, value(), 0, 1e6);
+    } else if(a == "--no-refine") {
+      o.refine = false;
     } else if(!a.empty() && a[0] == '-') {
       throw Usage_error("unknown option " + a);
     } else if(o.mesh.empty()) {
@@ -161,34 +204,104 @@ tools::Input_mesh generated_mesh()
   return in;
 }
 
+// Colours that tell neighbouring parts apart: golden-angle hues.
+std::array<unsigned char, 3> part_colour(std::size_t label)
+{
+  const double h = std::fmod(label * 0.618033988749895, 1.0) * 6, s = label == 0 ? 0.25 : 0.65, v = 0.95;
+  const int i = static_cast<int>(h) % 6;
+  const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
+  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
+  return {{static_cast<unsigned char>(255 * rgb[i][0]), static_cast<unsigned char>(255 * rgb[i][1]),
+           static_cast<unsigned char>(255 * rgb[i][2])}};
+}
+
+// Per-face values of the triangulated mesh back on the input's faces.
+std::vector<double> per_input_face_mean(const tools::Input_mesh& in, const std::vector<double>& value)
+{
+  std::vector<double> sum(in.polygons.size(), 0.0);
+  std::vector<int> count(in.polygons.size(), 0);
+  for(std::size_t t = 0; t < value.size(); ++t) {
+    sum[in.input_face[t]] += value[t];
+    ++count[in.input_face[t]];
+  }
+  for(std::size_t f = 0; f < sum.size(); ++f)
+    if(count[f] > 0) sum[f] /= count[f];
+  return sum;
+}
+
+// A face split into triangles takes the label most of its triangles have (the lowest on ties).
+std::vector<std::size_t> per_input_face_label(const tools::Input_mesh& in, const std::vector<std::size_t>& label)
+{
+  std::vector<std::size_t> result(in.polygons.size(), 0);
+  std::vector<std::vector<std::size_t>> of_face(in.polygons.size());
+  for(std::size_t t = 0; t < label.size(); ++t) of_face[in.input_face[t]].push_back(label[t]);
+  for(std::size_t f = 0; f < of_face.size(); ++f) {
+    auto& l = of_face[f];
+    if(l.empty()) continue;
+    std::sort(l.begin(), l.end());
+    std::size_t best = l[0], best_count = 0;
+    for(std::size_t i = 0; i < l.size();) {
+      std::size_t j = i;
+      while(j < l.size() && l[j] == l[i]) ++j;
+      if(j - i > best_count) {
+        best_count = j - i;
+        best = l[i];
+      }
+      i = j;
+    }
+    result[f] = best;
+  }
+  return result;
+}
+
 int run(const Options& o)
 {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   tools::Input_mesh in = o.mesh.empty() ? generated_mesh() : tools::read_input_mesh(o.mesh);
   const double seconds_read = CGAL_ext::internal::seconds_since(start);
-
-  CGAL_ext::Poisson_signature_statistics stats;
-  auto signature_map = in.mesh.add_property_map<tools::Mesh::Face_index, double>("f:poisson_signature", 0.0).first;
+  using Face = tools::Mesh::Face_index;
   namespace P = CGAL_ext::parameters;
-  CGAL_ext::poisson_shape_signature(in.mesh, signature_map,
-                                    P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) |
-                                        P::poisson_solver(o.solver) | P::solver_tolerance(o.tolerance) |
-                                        P::signature_ring(o.ring) | P::statistics(&stats));
+  const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
+                            P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring);
 
-  // Back to the input's faces: the mean over the triangles a face was split into.
-  std::vector<double> signature(in.polygons.size(), 0.0);
-  std::vector<int> count(in.polygons.size(), 0);
-  for(auto f : in.mesh.faces()) {
-    const std::size_t input = in.input_face[f.idx()];
-    signature[input] += signature_map[f];
-    ++count[input];
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
+  std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
+  std::size_t parts = 0;
+  double seconds_sdf = 0;
+  if(o.signature_only || !o.signature_file.empty() || o.method != "sdf") {
+    auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
+    if(o.signature_only || o.method == "sdf") {
+      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_np | P::statistics(&stats.signature));
+    } else {
+      auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
+      const double exit_threshold = o.exit_threshold >= 0 ? o.exit_threshold
+                                    : o.strategy == CGAL_ext::Decomposition_strategy::PAPER
+                                        ? CGAL_ext::defaults::paper_exit_threshold
+                                        : CGAL_ext::defaults::exit_threshold;
+      parts = CGAL_ext::poisson_segmentation(
+          in.mesh, label_map,
+          signature_np | P::segmentation_method(o.method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
+                                                                       : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
+              P::decomposition_strategy(o.strategy) | P::exit_threshold(exit_threshold) |
+              P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
+              P::segmentation_statistics(&stats) | P::signature_map(signature_map));
+      for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
+    }
+    for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
   }
-  double max_signature = 0;
-  for(std::size_t f = 0; f < signature.size(); ++f) {
-    if(count[f] > 0) signature[f] /= count[f];
-    max_signature = std::max(max_signature, signature[f]);
+  if(o.method == "sdf" && !o.signature_only) {
+    const auto sdf_start = clock::now();
+    auto segment_map = in.mesh.add_property_map<Face, std::size_t>("f:sdf_segment", 0).first;
+    parts = CGAL::segmentation_via_sdf_values(in.mesh, segment_map);
+    seconds_sdf = CGAL_ext::internal::seconds_since(sdf_start);
+    for(Face f : in.mesh.faces()) triangle_label[f.idx()] = segment_map[f];
   }
+
+  const std::vector<double> signature = per_input_face_mean(in, triangle_signature);
+  const std::vector<std::size_t> label = per_input_face_label(in, triangle_label);
+  const double max_signature = signature.empty() ? 0.0 : *std::max_element(signature.begin(), signature.end());
 
   const auto write_start = clock::now();
   if(!o.signature_file.empty())
@@ -196,36 +309,52 @@ int run(const Options& o)
       out.precision(10);
       for(double w : signature) out << w << '\n';
     });
+  if(!o.seg_file.empty() && !o.signature_only)
+    tools::write_file_atomically(o.seg_file, [&](std::ostream& out) {
+      for(std::size_t l : label) out << l << '\n';
+    });
   if(!o.ply_file.empty()) {
     std::vector<std::array<unsigned char, 3>> colour(signature.size());
     for(std::size_t f = 0; f < signature.size(); ++f)
-      colour[f] = tools::heat_colour(max_signature > 0 ? signature[f] / max_signature : 0);
+      colour[f] = o.signature_only ? tools::heat_colour(max_signature > 0 ? signature[f] / max_signature : 0)
+                                   : part_colour(label[f]);
     tools::write_coloured_ply(o.ply_file, in, colour);
   }
   const double seconds_write = CGAL_ext::internal::seconds_since(write_start);
   const double total = CGAL_ext::internal::seconds_since(start);
+  const auto& sig = stats.signature;
 
   if(o.json) {
     std::ostringstream j;
     j.precision(6);
     j << "{\"mesh\": " << json_string(o.mesh.empty() ? "generated:torso+5 limbs" : o.mesh)
       << ", \"faces\": " << in.polygons.size() << ", \"triangles\": " << in.mesh.number_of_faces()
-      << ", \"vertices\": " << in.points.size() << ", \"resolution\": " << o.resolution << ", \"grid\": ["
-      << stats.grid_size[0] << ", " << stats.grid_size[1] << ", " << stats.grid_size[2]
-      << "], \"voxel_size\": " << stats.voxel_size << ", \"inside_voxels\": " << stats.inside_voxels
+      << ", \"vertices\": " << in.points.size() << ", \"method\": " << json_string(o.signature_only ? "signature" : o.method);
+    if(!o.signature_only) j << ", \"parts\": " << parts;
+    if(o.method == "poisson" && !o.signature_only)
+      j << ", \"strategy\": " << json_string(o.strategy_name) << ", \"components\": " << stats.components
+        << ", \"decomposition_steps\": " << stats.decomposition_steps;
+    j << ", \"resolution\": " << o.resolution << ", \"grid\": [" << sig.grid_size[0] << ", " << sig.grid_size[1] << ", "
+      << sig.grid_size[2] << "], \"voxel_size\": " << sig.voxel_size << ", \"inside_voxels\": " << sig.inside_voxels
       << ", \"voxelizer\": " << json_string(o.voxelizer_name) << ", \"solver\": " << json_string(o.solver_name)
-      << ", \"solver_iterations\": " << stats.solver_iterations
-      << ", \"solver_relative_residual\": " << stats.solver_relative_residual << ", \"ring\": " << o.ring
+      << ", \"solver_iterations\": " << sig.solver_iterations
+      << ", \"solver_relative_residual\": " << sig.solver_relative_residual << ", \"ring\": " << o.ring
       << ", \"max_signature\": " << max_signature << ", \"seconds\": {\"total\": " << total
-      << ", \"read\": " << seconds_read << ", \"voxelize\": " << stats.seconds_voxelize
-      << ", \"solve\": " << stats.seconds_solve << ", \"signature\": " << stats.seconds_signature
-      << ", \"write\": " << seconds_write << "}}";
+      << ", \"read\": " << seconds_read << ", \"voxelize\": " << sig.seconds_voxelize
+      << ", \"solve\": " << sig.seconds_solve << ", \"signature\": " << sig.seconds_signature
+      << ", \"dual_graph\": " << stats.seconds_dual_graph << ", \"decomposition\": " << stats.seconds_decomposition
+      << ", \"refinement\": " << stats.seconds_refinement;
+    if(o.method == "sdf") j << ", \"sdf\": " << seconds_sdf;
+    j << ", \"write\": " << seconds_write << "}}";
     std::cout << j.str() << std::endl;
   } else {
-    std::cout << (o.mesh.empty() ? std::string("generated torso with 5 limbs") : o.mesh) << ": "
-              << in.polygons.size() << " faces, " << stats.inside_voxels << " inside voxels of "
-              << stats.grid_size[0] << "x" << stats.grid_size[1] << "x" << stats.grid_size[2] << ", signature in [0, "
-              << max_signature << "], " << total << " s\n";
+    std::cout << (o.mesh.empty() ? std::string("generated torso with 5 limbs") : o.mesh) << ": " << in.polygons.size()
+              << " faces, ";
+    if(o.signature_only)
+      std::cout << sig.inside_voxels << " inside voxels, signature in [0, " << max_signature << "]";
+    else
+      std::cout << parts << " parts (" << o.method << ")";
+    std::cout << ", " << total << " s\n";
   }
   return 0;
 }

@@ -33,6 +33,15 @@ enum class Poisson_solver {
   CHOLESKY
 };
 
+/// The decomposition method of `poisson_segmentation()`.
+enum class Segmentation_method {
+  /// Pan, Chen and Liu (2009): recursive binary decomposition along geodesics (the default).
+  RECURSIVE_POISSON,
+  /// Gorelick et al.'s baseline (paper Fig. 7): the main part where the signature reaches a
+  /// fixed fraction of its maximum (`gorelick_fraction`), each remaining piece a part.
+  GORELICK
+};
+
 /// Thrown by the library for input it cannot process (empty mesh, non-finite coordinates,
 /// non-triangle faces where triangles are needed, no inside voxel, a grid too large).
 class Invalid_input_error : public std::invalid_argument
@@ -65,6 +74,19 @@ enum solver_tolerance_t { solver_tolerance };
 enum signature_ring_t { signature_ring };
 enum statistics_t { statistics };
 enum maximum_voxels_t { maximum_voxels };
+enum segmentation_method_t { segmentation_method };
+enum decomposition_strategy_t { decomposition_strategy };
+enum exit_threshold_t { exit_threshold };
+enum min_part_size_t { min_part_size };
+enum max_part_fraction_t { max_part_fraction };
+enum refine_boundaries_t { refine_boundaries };
+enum refinement_band_t { refinement_band };
+enum refinement_convex_weight_t { refinement_convex_weight };
+enum refinement_edge_length_weighting_t { refinement_edge_length_weighting };
+enum gorelick_fraction_t { gorelick_fraction };
+enum segmentation_statistics_t { segmentation_statistics };
+enum decomposition_log_t { decomposition_log };
+enum signature_map_t { signature_map };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -121,6 +143,19 @@ CGAL_EXT_NAMED_PARAMETER(solver_tolerance)
 CGAL_EXT_NAMED_PARAMETER(signature_ring)
 CGAL_EXT_NAMED_PARAMETER(statistics)
 CGAL_EXT_NAMED_PARAMETER(maximum_voxels)
+CGAL_EXT_NAMED_PARAMETER(segmentation_method)
+CGAL_EXT_NAMED_PARAMETER(decomposition_strategy)
+CGAL_EXT_NAMED_PARAMETER(exit_threshold)
+CGAL_EXT_NAMED_PARAMETER(min_part_size)
+CGAL_EXT_NAMED_PARAMETER(max_part_fraction)
+CGAL_EXT_NAMED_PARAMETER(refine_boundaries)
+CGAL_EXT_NAMED_PARAMETER(refinement_band)
+CGAL_EXT_NAMED_PARAMETER(refinement_convex_weight)
+CGAL_EXT_NAMED_PARAMETER(refinement_edge_length_weighting)
+CGAL_EXT_NAMED_PARAMETER(gorelick_fraction)
+CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
+CGAL_EXT_NAMED_PARAMETER(decomposition_log)
+CGAL_EXT_NAMED_PARAMETER(signature_map)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -138,6 +173,22 @@ constexpr double solver_tolerance = 1e-6;
 constexpr int signature_ring = 2;
 /// Grids with more voxels are refused up front (about 9 bytes per voxel plus ~120 per inside voxel).
 constexpr double maximum_voxels = 1.2e9;
+/// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README).
+constexpr double exit_threshold = 0.3;
+/// The paper's exit threshold, the default of the `PAPER` strategy.
+constexpr double paper_exit_threshold = 0.4;
+/// Parts with fewer faces than this fraction of their connected component are merged back.
+constexpr double min_part_size = 0.01;
+/// No part may take more than this fraction of its connected component.
+constexpr double max_part_fraction = 0.5;
+constexpr bool refine_boundaries = true;
+/// Half-width of the refinement band, as a multiple of the square root of the part's area.
+constexpr double refinement_band = 0.3;
+/// eta of Eq. 14 for convex edges (1 for concave ones).
+constexpr double refinement_convex_weight = 0.3;
+constexpr bool refinement_edge_length_weighting = false;
+/// Gorelick et al.'s threshold: 60% of the maximum signature (paper Fig. 7).
+constexpr double gorelick_fraction = 0.6;
 } // namespace defaults
 
 } // namespace CGAL_ext

@@ -1,0 +1,506 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Princeton Segmentation Benchmark, run the benchmark's way: every method on every mesh,
+// scored against all of that mesh's human segmentations with the benchmark's metrics, averaged
+// per mesh, per category, and over categories (the headline).
+//
+//   psb_benchmark --psb DIR [options]          (psb_benchmark --help)
+
+#include "../src/mesh_io.h"
+
+#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <CGAL/mesh_segmentation.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const char* const usage_text =
+    "usage: psb_benchmark --psb DIR [options]\n"
+    "\n"
+    "DIR is an unpacked benchmark (<id>.off and Benchmark/<id>/<id>_<k>.seg) or the folder of the\n"
+    "archives (off/*.tar.xz, seg/*.tar.xz, MANIFEST.tsv), which is unpacked into --cache.\n"
+    "\n"
+    "  --methods LIST        comma-separated, from: poisson (ours, defaults), paper (the paper's\n"
+    "                        strategy), gorelick (60% baseline), sdf (CGAL's SDF segmentation at its\n"
+    "                        defaults), poisson-k and sdf-k (the benchmark's segment count per model),\n"
+    "                        one-segment, human (each human segmentation against the others)\n"
+    "                        (default poisson,paper,gorelick,sdf,one-segment,human)\n"
+    "  --categories LIST     only these categories (default all)\n"
+    "  --per-category N      at most N meshes per category (default all)\n"
+    "  --jobs N              meshes in parallel (default 1, for honest times)\n"
+    "  --markdown FILE       per-category tables and the headline, Markdown\n"
+    "  --csv FILE            per-category rows, CSV\n"
+    "  --per-mesh FILE       per-mesh rows, CSV\n"
+    "  --cache DIR           where archives are unpacked (default ./psb-data)\n"
+    "  --manifest FILE       MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)\n"
+    "  --resolution N, --exit-threshold T, --min-part-size F, --band B, --no-refine,\n"
+    "  --max-part-fraction F, --edge-length-weighting\n"
+    "                        parameters of poisson and paper (defaults: the library's)\n";
+
+const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
+                                                 "Table", "Teddy", "Hand",      "Plier",    "Fish", "Bird",  "Spring",
+                                                 "Armadillo", "Bust", "Mech", "Bearing", "Vase", "FourLeg"};
+
+struct Options
+{
+  std::string psb, cache = "psb-data", manifest, markdown, csv, per_mesh;
+  std::vector<std::string> methods = {"poisson", "paper", "gorelick", "sdf", "one-segment", "human"};
+  std::vector<std::string> categories;
+  int per_category = 0, jobs = 1;
+  int resolution = CGAL_ext::defaults::voxel_resolution;
+  double exit_threshold = -1, min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
+  double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
+  bool refine = true, edge_length_weighting = false;
+};
+
+std::vector<std::string> split(const std::string& s, char sep)
+{
+  std::vector<std::string> r;
+  std::stringstream ss(s);
+  std::string item;
+  while(std::getline(ss, item, sep))
+    if(!item.empty()) r.push_back(item);
+  return r;
+}
+
+struct Model
+{
+  int id = 0;
+  std::string category, mesh;
+  std::vector<std::string> human;
+  int target_segments = 0;
+};
+
+struct Score
+{
+  CGAL_ext::Segmentation_scores s;
+  int cd_count = 0; // references against which the cut discrepancy was defined
+  double parts = 0, seconds = 0;
+  bool ok = false;
+  std::string error;
+};
+
+std::vector<std::size_t> read_seg(const std::string& path, std::size_t faces)
+{
+  std::ifstream in(path);
+  if(!in) throw std::runtime_error(path + ": cannot read");
+  std::vector<std::size_t> labels;
+  long long v;
+  while(in >> v) {
+    if(v < 0) throw std::runtime_error(path + ": negative label");
+    labels.push_back(static_cast<std::size_t>(v));
+  }
+  if(labels.size() != faces)
+    throw std::runtime_error(path + ": " + std::to_string(labels.size()) + " labels for " + std::to_string(faces) + " faces");
+  return labels;
+}
+
+// Mean of the scores of `labels` against each reference (cut discrepancy over the defined ones).
+Score score_against(const tools::Mesh& mesh, const std::vector<double>& area, const std::vector<std::size_t>& labels,
+                    const std::vector<std::vector<std::size_t>>& references)
+{
+  Score r;
+  double cd_sum = 0;
+  for(const auto& ref : references) {
+    CGAL_ext::Segmentation_scores s;
+    s.rand_error = CGAL_ext::rand_index_error(labels, ref);
+    s.hamming = CGAL_ext::hamming_distance(labels, ref, area, s.hamming_rm, s.hamming_rf);
+    CGAL_ext::consistency_errors(labels, ref, s.gce, s.lce);
+    const double cd = CGAL_ext::cut_discrepancy(mesh, labels, ref);
+    r.s.rand_error += s.rand_error / references.size();
+    r.s.hamming += s.hamming / references.size();
+    r.s.hamming_rm += s.hamming_rm / references.size();
+    r.s.hamming_rf += s.hamming_rf / references.size();
+    r.s.gce += s.gce / references.size();
+    r.s.lce += s.lce / references.size();
+    if(std::isfinite(cd)) {
+      cd_sum += cd;
+      ++r.cd_count;
+    }
+  }
+  r.s.cut_discrepancy = r.cd_count ? cd_sum / r.cd_count : std::numeric_limits<double>::quiet_NaN();
+  r.ok = true;
+  return r;
+}
+
+std::size_t count_parts(const std::vector<std::size_t>& labels)
+{
+  std::vector<std::size_t> c;
+  return CGAL_ext::internal::compact_labels(labels, c);
+}
+
+// Runs `method` on one model; returns the per-mesh score.
+Score run_method(const Options& o, const std::string& method, const Model& m, tools::Input_mesh& in,
+                 const std::vector<double>& area, const std::vector<std::vector<std::size_t>>& humans)
+{
+  using Face = tools::Mesh::Face_index;
+  namespace P = CGAL_ext::parameters;
+  std::vector<std::size_t> labels(in.mesh.number_of_faces(), 0);
+  const auto start = std::chrono::steady_clock::now();
+  if(method == "human") {
+    // Leave one out: each human segmentation against the others, averaged.
+    Score total;
+    if(humans.size() < 2) {
+      total.error = "fewer than two human segmentations";
+      return total;
+    }
+    double cd_sum = 0, parts = 0;
+    for(std::size_t i = 0; i < humans.size(); ++i) {
+      std::vector<std::vector<std::size_t>> others;
+      for(std::size_t j = 0; j < humans.size(); ++j)
+        if(j != i) others.push_back(humans[j]);
+      const Score s = score_against(in.mesh, area, humans[i], others);
+      const double w = 1.0 / humans.size();
+      total.s.rand_error += w * s.s.rand_error;
+      total.s.hamming += w * s.s.hamming;
+      total.s.hamming_rm += w * s.s.hamming_rm;
+      total.s.hamming_rf += w * s.s.hamming_rf;
+      total.s.gce += w * s.s.gce;
+      total.s.lce += w * s.s.lce;
+      if(std::isfinite(s.s.cut_discrepancy)) {
+        cd_sum += s.s.cut_discrepancy;
+        ++total.cd_count;
+      }
+      parts += w * count_parts(humans[i]);
+    }
+    total.s.cut_discrepancy = total.cd_count ? cd_sum / total.cd_count : std::numeric_limits<double>::quiet_NaN();
+    total.parts = parts;
+    total.ok = true;
+    return total;
+  }
+  if(method == "poisson" || method == "paper" || method == "gorelick" || method == "poisson-k") {
+    auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
+    const bool paper = method == "paper";
+    const double threshold = o.exit_threshold >= 0 ? o.exit_threshold
+                             : paper ? CGAL_ext::defaults::paper_exit_threshold
+                                     : CGAL_ext::defaults::exit_threshold;
+    CGAL_ext::poisson_segmentation(
+        in.mesh, label_map,
+        P::voxel_resolution(o.resolution) |
+            P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
+                                                        : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
+            P::decomposition_strategy(paper ? CGAL_ext::Decomposition_strategy::PAPER
+                                            : CGAL_ext::Decomposition_strategy::ALL_BRANCHES) |
+            P::exit_threshold(threshold) | P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) |
+            P::refinement_band(o.band) | P::max_part_fraction(o.max_part_fraction) |
+            P::refinement_edge_length_weighting(o.edge_length_weighting));
+    for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
+    in.mesh.remove_property_map(label_map);
+  } else if(method == "sdf" || method == "sdf-k") {
+    auto segment_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_sdf", 0).first;
+    if(method == "sdf-k" && m.target_segments > 0) {
+      auto sdf = in.mesh.add_property_map<Face, double>("f:psb_sdf_values", 0.0).first;
+      CGAL::sdf_values(in.mesh, sdf);
+      CGAL::segmentation_from_sdf_values(in.mesh, sdf, segment_map, static_cast<std::size_t>(m.target_segments));
+      in.mesh.remove_property_map(sdf);
+    } else {
+      CGAL::segmentation_via_sdf_values(in.mesh, segment_map);
+    }
+    for(Face f : in.mesh.faces()) labels[f.idx()] = segment_map[f];
+    in.mesh.remove_property_map(segment_map);
+  } else if(method != "one-segment") {
+    Score s;
+    s.error = "unknown method " + method;
+    return s;
+  }
+  const double seconds = CGAL_ext::internal::seconds_since(start);
+  // Back to the file's faces (PSB meshes are triangle meshes: the identity, unless repaired).
+  std::vector<std::size_t> per_input(in.polygons.size(), 0);
+  for(std::size_t t = 0; t < labels.size(); ++t) per_input[in.input_face[t]] = labels[t];
+  Score s = score_against(in.mesh, area, per_input, humans);
+  s.parts = static_cast<double>(count_parts(per_input));
+  s.seconds = seconds;
+  return s;
+}
+
+std::string fmt(double v, int precision = 3)
+{
+  if(!std::isfinite(v)) return "-";
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(precision) << v;
+  return s.str();
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  try {
+    for(int i = 1; i < argc; ++i) {
+      const std::string a = argv[i];
+      auto value = [&]() -> std::string {
+        if(i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+        return argv[++i];
+      };
+      if(a == "--help") {
+        std::cout << usage_text;
+        return 0;
+      } else if(a == "--psb") o.psb = value();
+      else if(a == "--cache") o.cache = value();
+      else if(a == "--manifest") o.manifest = value();
+      else if(a == "--markdown") o.markdown = value();
+      else if(a == "--csv") o.csv = value();
+      else if(a == "--per-mesh") o.per_mesh = value();
+      else if(a == "--methods") o.methods = split(value(), ',');
+      else if(a == "--categories") o.categories = split(value(), ',');
+      else if(a == "--per-category") o.per_category = std::stoi(value());
+      else if(a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
+      else if(a == "--resolution") o.resolution = std::stoi(value());
+      else if(a == "--exit-threshold") o.exit_threshold = std::stod(value());
+      else if(a == "--min-part-size") o.min_part_size = std::stod(value());
+      else if(a == "--band") o.band = std::stod(value());
+      else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
+      else if(a == "--no-refine") o.refine = false;
+      else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
+      else throw std::runtime_error("unknown option " + a);
+    }
+    if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");
+  } catch(const std::exception& e) {
+    std::cerr << "psb_benchmark: " << e.what() << "\n(see psb_benchmark --help)\n";
+    return 2;
+  }
+
+  try {
+    // Unpack the archives when given their folder.
+    std::string root = o.psb;
+    if(fs::is_directory(o.psb + "/off") && fs::is_directory(o.psb + "/seg")) {
+      root = o.cache;
+      if(!fs::exists(root + "/Benchmark")) {
+        fs::create_directories(root);
+        for(const char* sub : {"off", "seg"})
+          for(const auto& entry : fs::directory_iterator(o.psb + "/" + sub)) {
+            const std::string cmd = "tar xJf '" + entry.path().string() + "' -C '" + root + "'";
+            if(std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot unpack " + entry.path().string());
+          }
+      }
+      if(o.manifest.empty()) o.manifest = o.psb + "/MANIFEST.tsv";
+    }
+    if(o.manifest.empty())
+      for(const std::string& candidate : {o.psb + "/MANIFEST.tsv", o.psb + "/../MANIFEST.tsv"})
+        if(fs::exists(candidate)) o.manifest = candidate;
+
+    // The models: from the manifest, or every <id>.off with its category by PSB numbering.
+    std::vector<Model> models;
+    if(!o.manifest.empty()) {
+      std::ifstream in(o.manifest);
+      std::string line;
+      std::getline(in, line);
+      while(std::getline(in, line)) {
+        const auto cols = split(line, '\t');
+        if(cols.size() < 2) continue;
+        models.push_back({std::stoi(cols[0]), cols[1], "", {}, 0});
+      }
+    } else {
+      for(const auto& entry : fs::directory_iterator(root))
+        if(entry.path().extension() == ".off") {
+          const int id = std::stoi(entry.path().stem().string());
+          models.push_back({id, psb_categories[static_cast<std::size_t>((id - 1) / 20) % psb_categories.size()], "", {}, 0});
+        }
+      std::sort(models.begin(), models.end(), [](const Model& a, const Model& b) { return a.id < b.id; });
+    }
+    // The benchmark's segment counts per model (line i: model i), for the -k methods.
+    std::vector<int> nseg;
+    for(const std::string& candidate : {o.psb + "/parameters/nSeg-ByModel.txt", o.psb + "/../parameters/nSeg-ByModel.txt"})
+      if(fs::exists(candidate) && nseg.empty()) {
+        std::ifstream in(candidate);
+        double v;
+        while(in >> v) nseg.push_back(static_cast<int>(std::lround(v)));
+      }
+    std::map<std::string, int> taken;
+    std::vector<Model> selected;
+    for(Model& m : models) {
+      if(!o.categories.empty() && std::find(o.categories.begin(), o.categories.end(), m.category) == o.categories.end())
+        continue;
+      if(o.per_category > 0 && taken[m.category] >= o.per_category) continue;
+      m.mesh = root + "/" + std::to_string(m.id) + ".off";
+      const std::string dir = root + "/Benchmark/" + std::to_string(m.id);
+      if(!fs::exists(m.mesh) || !fs::is_directory(dir)) continue;
+      for(const auto& entry : fs::directory_iterator(dir))
+        if(entry.path().extension() == ".seg") m.human.push_back(entry.path().string());
+      std::sort(m.human.begin(), m.human.end());
+      if(m.human.empty()) continue;
+      if(m.id >= 1 && static_cast<std::size_t>(m.id) <= nseg.size()) m.target_segments = nseg[m.id - 1];
+      ++taken[m.category];
+      selected.push_back(m);
+    }
+    if(selected.empty()) throw std::runtime_error("no benchmark model found under " + root);
+
+    // Every model, every method; interleaved so that slow phases of the machine hit all alike.
+    std::vector<std::vector<Score>> scores(selected.size(), std::vector<Score>(o.methods.size()));
+    std::atomic<std::size_t> next{0}, done{0};
+    std::mutex print;
+    const auto start = std::chrono::steady_clock::now();
+    auto worker = [&]() {
+      for(std::size_t i; (i = next++) < selected.size();) {
+        const Model& m = selected[i];
+        try {
+          tools::Input_mesh in = tools::read_input_mesh(m.mesh);
+          if(in.mesh.number_of_faces() != in.polygons.size())
+            throw std::runtime_error(m.mesh + ": not a triangle mesh");
+          const std::vector<double> area = CGAL_ext::face_areas(in.mesh);
+          std::vector<std::vector<std::size_t>> humans;
+          for(const auto& h : m.human) humans.push_back(read_seg(h, in.polygons.size()));
+          // Areas by input face for the Hamming distance.
+          std::vector<double> input_area(in.polygons.size(), 0.0);
+          for(std::size_t t = 0; t < area.size(); ++t) input_area[in.input_face[t]] += area[t];
+          for(std::size_t k = 0; k < o.methods.size(); ++k) {
+            try {
+              scores[i][k] = run_method(o, o.methods[k], m, in, input_area, humans);
+            } catch(const std::exception& e) {
+              scores[i][k].error = e.what();
+            }
+          }
+        } catch(const std::exception& e) {
+          for(auto& s : scores[i]) s.error = e.what();
+        }
+        const std::size_t d = ++done;
+        const double elapsed = CGAL_ext::internal::seconds_since(start);
+        std::lock_guard<std::mutex> lock(print);
+        std::cerr << "[" << d << "/" << selected.size() << "] " << m.category << " " << m.id;
+        for(std::size_t k = 0; k < o.methods.size(); ++k)
+          std::cerr << "  " << o.methods[k] << " " << (scores[i][k].ok ? fmt(scores[i][k].s.rand_error) : "error");
+        std::cerr << "  (" << fmt(elapsed * (selected.size() - d) / d, 0) << " s left)\n";
+        for(std::size_t k = 0; k < o.methods.size(); ++k)
+          if(!scores[i][k].ok) std::cerr << "  " << o.methods[k] << ": " << scores[i][k].error << '\n';
+      }
+    };
+    std::vector<std::thread> threads;
+    for(int t = 0; t < o.jobs; ++t) threads.emplace_back(worker);
+    for(auto& t : threads) t.join();
+
+    // Per category means; the headline is the mean over categories.
+    std::vector<std::string> categories;
+    for(const Model& m : selected)
+      if(std::find(categories.begin(), categories.end(), m.category) == categories.end()) categories.push_back(m.category);
+    struct Row
+    {
+      double v[9] = {0};
+      int n = 0, cd_n = 0;
+    };
+    std::vector<std::map<std::string, Row>> table(o.methods.size());
+    for(std::size_t i = 0; i < selected.size(); ++i)
+      for(std::size_t k = 0; k < o.methods.size(); ++k) {
+        const Score& s = scores[i][k];
+        if(!s.ok) continue;
+        Row& r = table[k][selected[i].category];
+        const double vals[9] = {s.s.rand_error, s.s.cut_discrepancy, s.s.hamming, s.s.hamming_rm, s.s.hamming_rf,
+                                s.s.gce, s.s.lce, s.parts, s.seconds};
+        for(int c = 0; c < 9; ++c)
+          if(c != 1) r.v[c] += vals[c];
+        if(std::isfinite(s.s.cut_discrepancy)) {
+          r.v[1] += s.s.cut_discrepancy;
+          ++r.cd_n;
+        }
+        ++r.n;
+      }
+    auto mean_of = [&](const Row& r, int c) {
+      if(c == 1) return r.cd_n ? r.v[1] / r.cd_n : std::numeric_limits<double>::quiet_NaN();
+      return r.n ? r.v[c] / r.n : std::numeric_limits<double>::quiet_NaN();
+    };
+    const char* names[9] = {"1-RI", "CD", "HD", "Rm", "Rf", "GCE", "LCE", "parts", "seconds"};
+    std::vector<std::vector<double>> headline(o.methods.size(), std::vector<double>(9, 0));
+    for(std::size_t k = 0; k < o.methods.size(); ++k)
+      for(int c = 0; c < 9; ++c) {
+        double sum = 0;
+        int n = 0;
+        for(const auto& cat : categories) {
+          const double v = mean_of(table[k][cat], c);
+          if(std::isfinite(v)) {
+            sum += v;
+            ++n;
+          }
+        }
+        headline[k][c] = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+      }
+
+    std::ostringstream md;
+    md << "## Headline: mean over " << categories.size() << " categories (" << selected.size() << " meshes)\n\n| method |";
+    for(const char* n : names) md << ' ' << n << " |";
+    md << "\n|---|";
+    for(int c = 0; c < 9; ++c) md << "---:|";
+    md << '\n';
+    for(std::size_t k = 0; k < o.methods.size(); ++k) {
+      md << "| " << o.methods[k] << " |";
+      for(int c = 0; c < 9; ++c) md << ' ' << fmt(headline[k][c], c == 7 ? 1 : 3) << " |";
+      md << '\n';
+    }
+    md << "\n## 1 - Rand index per category\n\n| category |";
+    for(const auto& m : o.methods) md << ' ' << m << " |";
+    md << "\n|---|";
+    for(std::size_t k = 0; k < o.methods.size(); ++k) md << "---:|";
+    md << '\n';
+    for(const auto& cat : categories) {
+      md << "| " << cat << " |";
+      for(std::size_t k = 0; k < o.methods.size(); ++k) md << ' ' << fmt(mean_of(table[k][cat], 0)) << " |";
+      md << '\n';
+    }
+    md << "| **mean** |";
+    for(std::size_t k = 0; k < o.methods.size(); ++k) md << " **" << fmt(headline[k][0]) << "** |";
+    md << '\n';
+    for(std::size_t k = 0; k < o.methods.size(); ++k) {
+      md << "\n## " << o.methods[k] << "\n\n| category | meshes |";
+      for(const char* n : names) md << ' ' << n << " |";
+      md << "\n|---|---:|";
+      for(int c = 0; c < 9; ++c) md << "---:|";
+      md << '\n';
+      for(const auto& cat : categories) {
+        const Row& r = table[k][cat];
+        md << "| " << cat << " | " << r.n << " |";
+        for(int c = 0; c < 9; ++c) md << ' ' << fmt(mean_of(r, c), c == 7 ? 1 : 3) << " |";
+        md << '\n';
+      }
+    }
+    std::cout << md.str();
+    if(!o.markdown.empty()) tools::write_file_atomically(o.markdown, [&](std::ostream& out) { out << md.str(); });
+    if(!o.csv.empty())
+      tools::write_file_atomically(o.csv, [&](std::ostream& out) {
+        out << "method,category,meshes,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds\n";
+        for(std::size_t k = 0; k < o.methods.size(); ++k) {
+          for(const auto& cat : categories) {
+            const Row& r = table[k][cat];
+            out << o.methods[k] << ',' << cat << ',' << r.n;
+            for(int c = 0; c < 9; ++c) out << ',' << fmt(mean_of(r, c), 6);
+            out << '\n';
+          }
+          out << o.methods[k] << ",mean," << selected.size();
+          for(int c = 0; c < 9; ++c) out << ',' << fmt(headline[k][c], 6);
+          out << '\n';
+        }
+      });
+    if(!o.per_mesh.empty())
+      tools::write_file_atomically(o.per_mesh, [&](std::ostream& out) {
+        out << "method,category,model,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds,error\n";
+        for(std::size_t k = 0; k < o.methods.size(); ++k)
+          for(std::size_t i = 0; i < selected.size(); ++i) {
+            const Score& s = scores[i][k];
+            out << o.methods[k] << ',' << selected[i].category << ',' << selected[i].id << ',' << fmt(s.s.rand_error, 6)
+                << ',' << fmt(s.s.cut_discrepancy, 6) << ',' << fmt(s.s.hamming, 6) << ',' << fmt(s.s.hamming_rm, 6) << ','
+                << fmt(s.s.hamming_rf, 6) << ',' << fmt(s.s.gce, 6) << ',' << fmt(s.s.lce, 6) << ',' << fmt(s.parts, 1)
+                << ',' << fmt(s.seconds, 4) << ',' << (s.ok ? "" : s.error) << '\n';
+          }
+      });
+  } catch(const std::exception& e) {
+    std::cerr << "psb_benchmark: " << e.what() << '\n';
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,179 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 5 (paper 6, Eq. 13-14): each part's boundary with the main part moved onto concave
+// creases by a minimum cut (boost::boykov_kolmogorov_max_flow) in a band around it.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
+#define CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
+
+#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// Parameters of the boundary refinement.
+struct Refinement_parameters
+{
+  /// Half-width TH of the search band around a part's boundary, as a multiple of the square
+  /// root of the part's area; clamped on each side to half the deepest face of that side.
+  double band = 0.3;
+  /// eta of Eq. 14 for convex edges (concave edges have 1): cuts prefer concave creases.
+  double convex_weight = 0.3;
+  /// Multiply each capacity by the shared edge's length relative to the band's mean edge length,
+  /// so that the cut's cost is its length too.
+  bool weight_by_edge_length = false;
+};
+
+/// What one part's refinement did.
+struct Refinement_report
+{
+  int part = 0;
+  std::size_t band_faces = 0, moved_to_part = 0, moved_to_main = 0;
+  double flow = 0;
+};
+
+namespace internal {
+
+// cost(i, j) = eta (1 - cos alpha_ij), eta = 1 on concave and `convex_weight` on convex edges.
+inline double crease_cost(const Dual_edge& e, double convex_weight)
+{
+  return (e.concave ? 1.0 : convex_weight) * (1 - e.cos_angle);
+}
+
+} // namespace internal
+
+/// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
+/// other parts are left alone. Returns what was done.
+inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,
+                                              const Refinement_parameters& p)
+{
+  Refinement_report report;
+  report.part = part;
+  const std::size_t n = d.number_of_faces();
+  std::vector<char> region(n, 0); // the part and the main part
+  std::vector<std::size_t> boundary;
+  double part_area = 0;
+  for(std::size_t f = 0; f < n; ++f) {
+    if(label[f] != part && label[f] != 0) continue;
+    region[f] = 1;
+    if(label[f] == part) part_area += d.area[f];
+    bool on_boundary = false;
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+      if((label[f] == part && label[g] == 0) || (label[f] == 0 && label[g] == part)) on_boundary = true;
+    });
+    if(on_boundary) boundary.push_back(f);
+  }
+  if(boundary.empty()) return report;
+
+  std::vector<double> distance;
+  geodesic_distances(d, boundary, region, distance);
+  double deepest_part = 0, deepest_main = 0;
+  for(std::size_t f = 0; f < n; ++f) {
+    if(!region[f] || !std::isfinite(distance[f])) continue;
+    (label[f] == part ? deepest_part : deepest_main) = (std::max)(label[f] == part ? deepest_part : deepest_main, distance[f]);
+  }
+  const double band = p.band * std::sqrt(part_area);
+  const double band_part = (std::min)(band, 0.5 * deepest_part), band_main = (std::min)(band, 0.5 * deepest_main);
+
+  // The search region R_S and its nodes.
+  std::vector<long> node(n, -1);
+  std::vector<std::size_t> faces;
+  for(std::size_t f = 0; f < n; ++f) {
+    if(!region[f] || !std::isfinite(distance[f])) continue;
+    if(distance[f] < (label[f] == part ? band_part : band_main)) {
+      node[f] = static_cast<long>(faces.size());
+      faces.push_back(f);
+    }
+  }
+  report.band_faces = faces.size();
+  if(faces.size() < 2) return report;
+
+  // Normalization of Eq. 13 over the band's edges.
+  double cost_sum = 0, length_sum = 0;
+  std::size_t edge_count = 0;
+  for(std::size_t f : faces)
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+      if(node[g] >= 0) {
+        cost_sum += internal::crease_cost(e, p.convex_weight);
+        length_sum += e.shared_edge_length;
+        ++edge_count;
+      }
+    });
+  const double avg_cost = edge_count ? cost_sum / edge_count : 0;
+  const double avg_length = edge_count ? length_sum / edge_count : 1;
+
+  struct Edge_properties
+  {
+    double capacity = 0, residual = 0;
+    boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>::edge_descriptor reverse;
+  };
+  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, Edge_properties>;
+  const std::size_t source = faces.size(), sink = faces.size() + 1;
+  Graph g(faces.size() + 2);
+  auto add_pair = [&g](std::size_t a, std::size_t b, double capacity) {
+    const auto ab = boost::add_edge(a, b, g).first;
+    const auto ba = boost::add_edge(b, a, g).first;
+    g[ab].capacity = capacity;
+    g[ba].capacity = capacity;
+    g[ab].reverse = ba;
+    g[ba].reverse = ab;
+  };
+  const double infinite = 1e30;
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    const std::size_t f = faces[i];
+    bool rim_part = false, rim_main = false;
+    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
+      if(node[h] >= 0) {
+        if(static_cast<std::size_t>(node[h]) > i) { // each undirected edge once
+          double cap = 1.0 / (1.0 + (avg_cost > 0 ? internal::crease_cost(e, p.convex_weight) / avg_cost : 0.0));
+          if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
+          add_pair(i, static_cast<std::size_t>(node[h]), cap);
+        }
+      } else if(region[h]) {
+        // A neighbour outside the band: f lies on the band's outer rim.
+        (label[h] == part ? rim_part : rim_main) = true;
+      }
+    });
+    if(rim_part) add_pair(source, i, infinite);
+    if(rim_main) add_pair(i, sink, infinite);
+  }
+  // A side without a rim (a part no wider than the band) is anchored by its deepest band face.
+  auto anchor = [&](int side, std::size_t terminal) {
+    bool has_rim = false;
+    for(auto e : boost::make_iterator_range(boost::out_edges(terminal, g))) has_rim |= g[e].capacity >= infinite;
+    if(has_rim) return;
+    std::size_t best = faces.size();
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(label[faces[i]] == side && (best == faces.size() || distance[faces[i]] > distance[faces[best]])) best = i;
+    if(best < faces.size()) add_pair(terminal, best, infinite);
+  };
+  anchor(part, source);
+  anchor(0, sink);
+
+  std::vector<boost::default_color_type> colour(boost::num_vertices(g));
+  const auto index = boost::get(boost::vertex_index, g);
+  report.flow = boost::boykov_kolmogorov_max_flow(
+      g, boost::get(&Edge_properties::capacity, g), boost::get(&Edge_properties::residual, g),
+      boost::get(&Edge_properties::reverse, g), boost::make_iterator_property_map(colour.begin(), index), index, source,
+      sink);
+  // Black: the source's side of the minimum cut.
+  const auto source_colour = colour[source];
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    const int wanted = colour[i] == source_colour ? part : 0;
+    if(label[faces[i]] == wanted) continue;
+    (wanted == part ? report.moved_to_part : report.moved_to_main) += 1;
+    label[faces[i]] = wanted;
+  }
+  return report;
+}
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H

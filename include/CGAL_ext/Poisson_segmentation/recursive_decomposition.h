@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 4 (paper 5.1-5.3, Table 1): recursive binary decomposition along geodesic paths from
+// the core face, split by Otsu's threshold on the signature.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
+#define CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
+
+#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// How the recursive decomposition ends.
+enum class Decomposition_strategy {
+  /// The paper's Table 1 exactly: the first failed exit test ends the loop.
+  PAPER,
+  /// The package's default: a branch whose exit test fails stays in the main part and is no
+  /// longer a candidate far face; the loop goes on until no candidate is left.
+  ALL_BRANCHES
+};
+
+/// One pass of the loop, for logs and the examples.
+struct Decomposition_step
+{
+  std::size_t core_face = 0, far_face = 0, peak_face = 0;
+  std::size_t path_length = 0; ///< faces on the geodesic path core -> far
+  std::size_t high_count = 0;  ///< N1: faces of the path above Otsu's threshold
+  double threshold = 0;        ///< Otsu's threshold, in signature units
+  double w1 = 0, w2 = 0;       ///< mean signature above and below the threshold on the path
+  double w_diff = 0;           ///< |w1 - w2| / max(w1, w2) (Eq. 12)
+  bool cut = false;            ///< a new part was made
+  std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
+  const char* reason = "";     ///< why no part was made
+};
+
+/// Otsu's threshold (maximum between-class variance) of `values` on a 256-bin histogram of
+/// the values normalized to [0, 255], as the paper does. Returns the bin t: the high class is
+/// the values whose bin is above t. Returns 255 when all values are equal (no split).
+inline int otsu_threshold_bin(const std::vector<double>& values, double lo, double hi)
+{
+  if(values.empty() || !(hi > lo)) return 255;
+  double histogram[256] = {0};
+  for(double v : values) {
+    const int b = (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo))));
+    histogram[b] += 1;
+  }
+  const double total = static_cast<double>(values.size());
+  double sum_all = 0;
+  for(int b = 0; b < 256; ++b) sum_all += b * histogram[b];
+  double count_low = 0, sum_low = 0, best = -1;
+  int best_t = 255;
+  for(int t = 0; t < 255; ++t) {
+    count_low += histogram[t];
+    sum_low += t * histogram[t];
+    const double count_high = total - count_low;
+    if(count_low == 0 || count_high == 0) continue;
+    const double mean_low = sum_low / count_low, mean_high = (sum_all - sum_low) / count_high;
+    const double between = count_low * count_high * (mean_low - mean_high) * (mean_low - mean_high);
+    if(between > best) { // strict: the lowest of equal maxima, deterministically
+      best = between;
+      best_t = t;
+    }
+  }
+  return best_t;
+}
+
+/// The split of a geodesic path's signatures (core first) by Otsu's threshold (paper 5.2):
+/// N1 faces above it, whose count from the core locates the peak face, and the class means.
+struct Path_split
+{
+  std::size_t high_count = 0; ///< N1
+  double threshold = 0;       ///< in signature units
+  double w1 = 0, w2 = 0;      ///< mean of the high class SF1 and of the low class SF2
+  double w_diff = 0;          ///< |w1 - w2| / max(w1, w2), 0 when both are 0
+
+  /// Index along the path of the peak face f_p: the N1-th face from the core.
+  std::size_t peak_index() const { return high_count == 0 ? 0 : high_count - 1; }
+};
+
+inline Path_split split_path(const std::vector<double>& path_signature)
+{
+  Path_split s;
+  if(path_signature.empty()) return s;
+  const auto mm = std::minmax_element(path_signature.begin(), path_signature.end());
+  const double lo = *mm.first, hi = *mm.second;
+  const int t = otsu_threshold_bin(path_signature, lo, hi);
+  s.threshold = lo + (hi - lo) * (t + 1) / 255.0;
+  double sum1 = 0, sum2 = 0;
+  std::size_t n2 = 0;
+  for(double v : path_signature) {
+    const int b = hi > lo ? (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo)))) : 0;
+    if(b > t) {
+      ++s.high_count;
+      sum1 += v;
+    } else {
+      ++n2;
+      sum2 += v;
+    }
+  }
+  s.w1 = s.high_count ? sum1 / s.high_count : 0;
+  s.w2 = n2 ? sum2 / n2 : 0;
+  const double m = (std::max)(s.w1, s.w2);
+  s.w_diff = m > 0 ? std::abs(s.w1 - s.w2) / m : 0;
+  return s;
+}
+
+/// Parameters of the recursive decomposition.
+struct Decomposition_parameters
+{
+  Decomposition_strategy strategy = Decomposition_strategy::ALL_BRANCHES;
+  double exit_threshold = 0.3;     ///< a branch is cut when w_diff >= this
+  double max_part_fraction = 0.5;  ///< no part may take more of the component's faces
+};
+
+/// The coarse decomposition of the faces with `in_component[f]` (one connected component):
+/// label 0 for the main part, 1, 2, ... for the parts in the order they were cut, -1 outside
+/// the component. Returns the number of labels used (1 + parts).
+inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vector<double>& signature,
+                                           const std::vector<char>& in_component, const Decomposition_parameters& p,
+                                           std::vector<int>& label, std::vector<Decomposition_step>* log = nullptr)
+{
+  const std::size_t n = d.number_of_faces();
+  label.assign(n, -1);
+  std::vector<char> remaining = in_component; // F_R
+  std::vector<char> candidate = in_component; // faces that may still be f_far
+  std::size_t component_size = 0, core = n;
+  for(std::size_t f = 0; f < n; ++f) {
+    if(!in_component[f]) continue;
+    label[f] = 0;
+    ++component_size;
+    if(core == n || signature[f] > signature[core]) core = f; // Eq. 10, lowest index on ties
+  }
+  if(core == n) return 0;
+  candidate[core] = 0;
+
+  std::vector<double> from_core, from_far;
+  std::vector<std::size_t> predecessor;
+  bool core_distances_valid = false;
+  int parts = 0;
+  for(;;) {
+    if(!core_distances_valid) {
+      geodesic_distances(d, {core}, remaining, from_core, &predecessor);
+      core_distances_valid = true;
+    }
+    std::size_t far = n;
+    for(std::size_t f = 0; f < n; ++f)
+      if(candidate[f] && remaining[f] && std::isfinite(from_core[f]) && (far == n || from_core[f] > from_core[far]))
+        far = f;
+    if(far == n || !(from_core[far] > 0)) break;
+
+    Decomposition_step step;
+    step.core_face = core;
+    step.far_face = far;
+    const std::vector<std::size_t> path = shortest_path_to(predecessor, far);
+    std::vector<double> path_signature;
+    for(std::size_t f : path) path_signature.push_back(signature[f]);
+    const Path_split split = split_path(path_signature);
+    step.path_length = path.size();
+    step.high_count = split.high_count;
+    step.threshold = split.threshold;
+    step.w1 = split.w1;
+    step.w2 = split.w2;
+    step.w_diff = split.w_diff;
+    step.peak_face = path[split.peak_index()];
+
+    // The candidate part: faces closer to f_far than f_p is (the text's rule; Table 1's
+    // Geod(f_j, f_p) is a typo). It is connected: shortest paths to f_far stay inside it.
+    geodesic_distances(d, {far}, remaining, from_far);
+    const double radius = from_far[step.peak_face];
+    std::vector<std::size_t> branch;
+    for(std::size_t f = 0; f < n; ++f)
+      if(remaining[f] && from_far[f] < radius) branch.push_back(f);
+    step.part_faces = branch.size();
+
+    bool accept = split.w_diff >= p.exit_threshold;
+    if(!accept) step.reason = "w_diff below the exit threshold";
+    if(accept && (split.high_count == 0 || split.high_count == path.size() || branch.empty())) {
+      accept = false;
+      step.reason = "no split along the path";
+    }
+    if(accept && from_far[core] < radius) {
+      accept = false;
+      step.reason = "the part would hold the core face";
+    }
+    if(accept && branch.size() > p.max_part_fraction * component_size) {
+      accept = false;
+      step.reason = "the part would exceed the largest part fraction";
+    }
+    step.cut = accept;
+    if(log) log->push_back(step);
+
+    if(accept) {
+      ++parts;
+      for(std::size_t f : branch) {
+        label[f] = parts;
+        remaining[f] = 0;
+        candidate[f] = 0;
+      }
+      core_distances_valid = false;
+    } else {
+      if(p.strategy == Decomposition_strategy::PAPER) break;
+      // The branch stays in the main part and offers no further far face.
+      for(std::size_t f : branch) candidate[f] = 0;
+      candidate[far] = 0;
+    }
+  }
+  return static_cast<std::size_t>(parts) + 1;
+}
+
+/// Merges every part (label >= 1) with fewer than `min_faces` faces into the neighbouring part
+/// with which it shares the most dual edges (the main part on ties or when isolated), then
+/// renumbers the labels densely in their original order. Returns the number of labels.
+inline std::size_t merge_small_parts(const Dual_graph& d, std::vector<int>& label, std::size_t min_faces)
+{
+  int max_label = -1;
+  for(int l : label) max_label = (std::max)(max_label, l);
+  if(max_label < 1) return max_label + 1;
+  for(;;) {
+    std::vector<std::size_t> size(max_label + 1, 0);
+    for(int l : label)
+      if(l >= 0) ++size[l];
+    // The smallest part under the bound first, so that merges cascade deterministically.
+    int victim = -1;
+    for(int l = 1; l <= max_label; ++l)
+      if(size[l] > 0 && size[l] < min_faces && (victim < 0 || size[l] < size[victim])) victim = l;
+    if(victim < 0) break;
+    std::vector<std::size_t> shared(max_label + 1, 0);
+    for(std::size_t f = 0; f < label.size(); ++f) {
+      if(label[f] != victim) continue;
+      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+        if(label[g] >= 0 && label[g] != victim) ++shared[label[g]];
+      });
+    }
+    int target = 0;
+    for(int l = 1; l <= max_label; ++l)
+      if(shared[l] > shared[target]) target = l;
+    for(int& l : label)
+      if(l == victim) l = target;
+  }
+  std::vector<int> renumber(max_label + 1, -1);
+  int next = 0;
+  std::vector<std::size_t> size(max_label + 1, 0);
+  for(int l : label)
+    if(l >= 0) ++size[l];
+  for(int l = 0; l <= max_label; ++l)
+    if(size[l] > 0 || l == 0) renumber[l] = next++;
+  for(int& l : label)
+    if(l >= 0) l = renumber[l];
+  return static_cast<std::size_t>(next);
+}
+
+/// Keeps each label's largest connected piece (the main part's too); every smaller piece joins
+/// the neighbouring label with which it shares the most dual edges. Labels stay as they are
+/// otherwise (a label can vanish: call `merge_small_parts` to renumber).
+inline void keep_parts_connected(const Dual_graph& d, std::vector<int>& label)
+{
+  const std::size_t n = d.number_of_faces();
+  std::vector<int> piece(n, -1);
+  std::vector<std::size_t> piece_size;
+  std::vector<int> piece_label;
+  std::vector<std::size_t> stack;
+  for(std::size_t s = 0; s < n; ++s) {
+    if(label[s] < 0 || piece[s] >= 0) continue;
+    const int id = static_cast<int>(piece_size.size());
+    piece_size.push_back(0);
+    piece_label.push_back(label[s]);
+    piece[s] = id;
+    stack.push_back(s);
+    while(!stack.empty()) {
+      const std::size_t f = stack.back();
+      stack.pop_back();
+      ++piece_size[id];
+      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+        if(piece[g] < 0 && label[g] == label[s]) {
+          piece[g] = id;
+          stack.push_back(g);
+        }
+      });
+    }
+  }
+  // The largest piece of each label (the first on ties) keeps it.
+  std::vector<int> keeper;
+  for(std::size_t i = 0; i < piece_size.size(); ++i) {
+    const int l = piece_label[i];
+    if(static_cast<int>(keeper.size()) <= l) keeper.resize(l + 1, -1);
+    if(keeper[l] < 0 || piece_size[i] > piece_size[keeper[l]]) keeper[l] = static_cast<int>(i);
+  }
+  for(std::size_t i = 0; i < piece_size.size(); ++i) {
+    if(keeper[piece_label[i]] == static_cast<int>(i)) continue;
+    std::vector<std::size_t> shared(keeper.size(), 0);
+    for(std::size_t f = 0; f < n; ++f) {
+      if(piece[f] != static_cast<int>(i)) continue;
+      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+        if(label[g] >= 0 && piece[g] != static_cast<int>(i)) ++shared[label[g]];
+      });
+    }
+    int target = piece_label[i];
+    std::size_t best = 0;
+    for(std::size_t l = 0; l < shared.size(); ++l)
+      if(shared[l] > best) {
+        best = shared[l];
+        target = static_cast<int>(l);
+      }
+    for(std::size_t f = 0; f < n; ++f)
+      if(piece[f] == static_cast<int>(i)) {
+        label[f] = target;
+        piece[f] = keeper[target] >= 0 ? keeper[target] : piece[f];
+      }
+  }
+}
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H

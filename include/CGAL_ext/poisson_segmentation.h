@@ -1,0 +1,270 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The package's entry point: 3D mesh segmentation by the Poisson equation (Pan, Chen and Liu,
+// "3D shape recursive decomposition by Poisson equation", Pattern Recognition Letters 30, 2009).
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_H
+#define CGAL_EXT_POISSON_SEGMENTATION_H
+
+#include <CGAL_ext/Poisson_segmentation/boundary_refinement.h>
+#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/gorelick_decomposition.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/recursive_decomposition.h>
+#include <CGAL_ext/poisson_shape_signature.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// Filled by `poisson_segmentation()` through its `segmentation_statistics` named parameter.
+struct Poisson_segmentation_statistics
+{
+  Poisson_signature_statistics signature;      ///< the signature stage
+  std::size_t components = 0;                  ///< connected components segmented
+  std::size_t parts = 0;                       ///< labels written (the return value)
+  std::vector<std::size_t> main_part_labels;   ///< the main part's label, per component (largest first)
+  std::size_t decomposition_steps = 0;         ///< passes of the decomposition loop, all components
+  std::vector<Refinement_report> refinements;  ///< one per refined part
+  double seconds_dual_graph = 0;               ///< building the dual graph
+  double seconds_decomposition = 0;            ///< the coarse decomposition, all components
+  double seconds_refinement = 0;               ///< the graph-cut refinement and the clean-up
+};
+
+namespace internal {
+
+inline void store_segmentation_statistics(CGAL::internal_np::Param_not_found, const Poisson_segmentation_statistics&) {}
+inline void store_segmentation_statistics(Poisson_segmentation_statistics* target, const Poisson_segmentation_statistics& s)
+{
+  if(target != nullptr) *target = s;
+}
+template <typename TriangleMesh, typename FaceIndexMap>
+void store_signature(CGAL::internal_np::Param_not_found, const TriangleMesh&, const FaceIndexMap&, const std::vector<double>&)
+{}
+template <typename SignatureMap, typename TriangleMesh, typename FaceIndexMap>
+void store_signature(SignatureMap map, const TriangleMesh& tm, const FaceIndexMap& fim, const std::vector<double>& w)
+{
+  for(auto f : faces(tm)) put(map, f, w[static_cast<std::size_t>(get(fim, f))]);
+}
+inline std::vector<Decomposition_step>* decomposition_log_target(CGAL::internal_np::Param_not_found) { return nullptr; }
+inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Decomposition_step>* log) { return log; }
+
+} // namespace internal
+
+/// \ingroup PkgPoissonSegmentationRef
+/// Segments `tm` into parts, a main part (the torso) and the parts attached to it (limbs, head,
+/// tail), by the method of Pan, Chen and Liu (2009):
+/// 1. the Poisson shape signature of every face (see `poisson_shape_signature()`);
+/// 2. recursive binary decomposition: from the face of highest signature (the core), the
+///    farthest face by dual-graph geodesic distance gives a geodesic path; Otsu's threshold on
+///    the signature along it locates the peak face f_p; when the two classes differ enough
+///    (`w_diff >= exit_threshold`), the faces closer to the far face than f_p is become a part;
+/// 3. each part's boundary with the main part is moved onto concave creases by a minimum cut
+///    (`boost::boykov_kolmogorov_max_flow`) in a band around it (paper Eq. 13-14).
+///
+/// Decisions the paper leaves open, as implemented:
+/// - each connected component is segmented on its own; labels of different components are
+///   disjoint; components are numbered largest first, the main part first within each, so
+///   label 0 is the main part of the largest component (see `main_part_labels` in the statistics);
+/// - a part is not decomposed further (parts of parts: the design study measured no gain);
+/// - a cut that would take more than `max_part_fraction` of the component, or the core face,
+///   is refused (the branch is treated as a failed exit test);
+/// - faces with signature 0 (thinner than a voxel) take part like any other: along a path they
+///   fall in the low class; a component whose signature is 0 everywhere stays one part;
+/// - parts smaller than `min_part_size` (fraction of the component's faces) are merged into the
+///   neighbouring label they share most edges with, and every label is made connected.
+///
+/// \tparam TriangleMesh a model of `FaceListGraph` (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
+/// \tparam FaceLabelMap a writable property map from faces to an integer type
+///
+/// \returns the number of parts K; `labels` holds 0..K-1.
+///
+/// \cgalNamedParamsBegin
+///   \cgalParamNBegin{segmentation_method}
+///     \cgalParamDescription{the paper's recursive decomposition, or Gorelick et al.'s baseline}
+///     \cgalParamType{`CGAL_ext::Segmentation_method`}
+///     \cgalParamDefault{`Segmentation_method::RECURSIVE_POISSON`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{decomposition_strategy}
+///     \cgalParamDescription{`PAPER`: the first failed exit test ends the loop; `ALL_BRANCHES`: every branch is tested}
+///     \cgalParamType{`CGAL_ext::Decomposition_strategy`}
+///     \cgalParamDefault{`Decomposition_strategy::ALL_BRANCHES`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{exit_threshold}
+///     \cgalParamDescription{a branch becomes a part when w_diff (Eq. 12) reaches it}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.3 with `ALL_BRANCHES`, the paper's 0.4 with `PAPER`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{min_part_size}
+///     \cgalParamDescription{parts with fewer faces than this fraction of their component are merged back}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.01}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_part_fraction}
+///     \cgalParamDescription{no part may take more than this fraction of its component}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refine_boundaries}
+///     \cgalParamDescription{run the graph-cut boundary refinement}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_band}
+///     \cgalParamDescription{half-width TH of the refinement band, times the square root of the part's area}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_convex_weight}
+///     \cgalParamDescription{eta of Eq. 14 on convex edges (1 on concave ones)}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_edge_length_weighting}
+///     \cgalParamDescription{multiply capacities by the shared edge's relative length}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{gorelick_fraction}
+///     \cgalParamDescription{with `GORELICK`: the main part's threshold as a fraction of the maximum signature}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.6}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{segmentation_statistics}
+///     \cgalParamDescription{filled with counts, main-part labels and stage times}
+///     \cgalParamType{`CGAL_ext::Poisson_segmentation_statistics*`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{signature_map}
+///     \cgalParamDescription{receives the Poisson signature of every face, as `poisson_shape_signature()` computes it}
+///     \cgalParamType{a writable property map from faces to `double`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{decomposition_log}
+///     \cgalParamDescription{receives every pass of the decomposition loop}
+///     \cgalParamType{`std::vector<CGAL_ext::Decomposition_step>*`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{voxel_resolution, voxelizer, poisson_solver, solver_tolerance, signature_ring, maximum_voxels, statistics}
+///     \cgalParamDescription{the signature stage's, see `poisson_shape_signature()`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{vertex_point_map, geom_traits, vertex_index_map, face_index_map}
+///     \cgalParamDescription{as in CGAL}
+///   \cgalParamNEnd
+/// \cgalNamedParamsEnd
+///
+/// \throws CGAL_ext::Invalid_input_error as `poisson_shape_signature()` does, and for parameter
+/// values out of range.
+template <typename TriangleMesh, typename FaceLabelMap, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
+                                 const NamedParameters& np = CGAL::parameters::default_values())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using CGAL::parameters::is_default_parameter;
+  using Label = typename boost::property_traits<FaceLabelMap>::value_type;
+
+  const Segmentation_method method =
+      choose_parameter(get_parameter(np, internal_np::segmentation_method), Segmentation_method::RECURSIVE_POISSON);
+  Decomposition_parameters dp;
+  dp.strategy = choose_parameter(get_parameter(np, internal_np::decomposition_strategy), Decomposition_strategy::ALL_BRANCHES);
+  dp.exit_threshold = choose_parameter(get_parameter(np, internal_np::exit_threshold),
+                                       dp.strategy == Decomposition_strategy::PAPER ? defaults::paper_exit_threshold
+                                                                                    : defaults::exit_threshold);
+  dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
+  const double min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
+  const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
+  Refinement_parameters rp;
+  rp.band = choose_parameter(get_parameter(np, internal_np::refinement_band), defaults::refinement_band);
+  rp.convex_weight = choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
+  rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
+                                              defaults::refinement_edge_length_weighting);
+  const double gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
+  std::vector<Decomposition_step>* log = internal::decomposition_log_target(get_parameter(np, internal_np::decomposition_log));
+
+  if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
+    throw Invalid_input_error("the exit threshold must be in [0, 1]");
+  if(!(min_part_size >= 0 && min_part_size < 1)) throw Invalid_input_error("the minimum part size must be in [0, 1)");
+  if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
+    throw Invalid_input_error("the largest part fraction must be in (0, 1]");
+  if(!(rp.band > 0) || !(rp.convex_weight >= 0)) throw Invalid_input_error("the refinement band must be positive");
+  if(!(gorelick_fraction > 0 && gorelick_fraction < 1)) throw Invalid_input_error("the Gorelick fraction must be in (0, 1)");
+
+  Poisson_segmentation_statistics stats;
+  const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np);
+  stats.signature = r.statistics;
+
+  auto start = std::chrono::steady_clock::now();
+  const Dual_graph dual = build_dual_graph(tm, r.geometry, np);
+  const std::size_t n = dual.number_of_faces();
+  std::vector<char> real_face(n);
+  for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry.faces[f].size() >= 3;
+  std::vector<int> component;
+  const std::size_t components = dual_connected_components(dual, component, real_face);
+  stats.seconds_dual_graph = internal::seconds_since(start);
+
+  // Components largest first; among equals, the one with the smallest face index.
+  std::vector<std::size_t> component_size(components, 0);
+  for(int c : component)
+    if(c >= 0) ++component_size[c];
+  std::vector<std::size_t> order(components);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return component_size[a] > component_size[b]; });
+
+  std::vector<int> global(n, -1), local;
+  std::size_t next_label = 0;
+  for(std::size_t c : order) {
+    std::vector<char> mask(n, 0);
+    for(std::size_t f = 0; f < n; ++f) mask[f] = component[f] == static_cast<int>(c);
+    const std::size_t min_faces = static_cast<std::size_t>(std::ceil(min_part_size * component_size[c]));
+
+    start = std::chrono::steady_clock::now();
+    if(method == Segmentation_method::GORELICK)
+      gorelick_decomposition(dual, r.face_signature, mask, gorelick_fraction, local);
+    else {
+      const std::size_t before = log ? log->size() : 0;
+      std::vector<Decomposition_step> component_log;
+      recursive_decomposition(dual, r.face_signature, mask, dp, local, &component_log);
+      stats.decomposition_steps += component_log.size();
+      if(log) log->insert(log->begin() + static_cast<std::ptrdiff_t>(before), component_log.begin(), component_log.end());
+    }
+    std::size_t k = merge_small_parts(dual, local, min_faces);
+    stats.seconds_decomposition += internal::seconds_since(start);
+
+    start = std::chrono::steady_clock::now();
+    if(refine && k > 1) {
+      for(int part = 1; part < static_cast<int>(k); ++part) stats.refinements.push_back(refine_part_boundary(dual, local, part, rp));
+      keep_parts_connected(dual, local);
+      k = merge_small_parts(dual, local, min_faces);
+    }
+    stats.seconds_refinement += internal::seconds_since(start);
+
+    stats.main_part_labels.push_back(next_label);
+    for(std::size_t f = 0; f < n; ++f)
+      if(mask[f]) global[f] = static_cast<int>(next_label) + local[f];
+    next_label += k;
+  }
+  // Faces without geometry (fewer than 3 vertices) join label 0.
+  for(int& l : global)
+    if(l < 0) l = 0;
+
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  for(auto f : faces(tm)) put(labels, f, static_cast<Label>(global[static_cast<std::size_t>(get(fim, f))]));
+  internal::store_signature(get_parameter(np, internal_np::signature_map), tm, fim, r.face_signature);
+  stats.components = components;
+  stats.parts = (std::max)(next_label, std::size_t(1));
+  internal::store_statistics(get_parameter(np, internal_np::statistics), r.statistics);
+  internal::store_segmentation_statistics(get_parameter(np, internal_np::segmentation_statistics), stats);
+  return stats.parts;
+}
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_H
