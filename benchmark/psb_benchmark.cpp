@@ -45,6 +45,7 @@ const char* const usage_text =
     "                        (default poisson,paper,gorelick,sdf,one-segment,human)\n"
     "  --categories LIST     only these categories (default all)\n"
     "  --per-category N      at most N meshes per category (default all)\n"
+    "  --skip-per-category N leave out the first N meshes of each category (a validation split)\n"
     "  --jobs N              meshes in parallel (default 1, for honest times)\n"
     "  --markdown FILE       per-category tables and the headline, Markdown\n"
     "  --csv FILE            per-category rows, CSV\n"
@@ -52,7 +53,8 @@ const char* const usage_text =
     "  --cache DIR           where archives are unpacked (default ./psb-data)\n"
     "  --manifest FILE       MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)\n"
     "  --resolution N, --exit-threshold T, --min-part-size F, --band B, --no-refine,\n"
-    "  --max-part-fraction F, --edge-length-weighting\n"
+    "  --max-part-fraction F, --edge-length-weighting, --last-high-peak,\n"
+    "  --core max-signature|deepest-voxel\n"
     "                        parameters of poisson and paper (defaults: the library's)\n";
 
 const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
@@ -64,11 +66,12 @@ struct Options
   std::string psb, cache = "psb-data", manifest, markdown, csv, per_mesh;
   std::vector<std::string> methods = {"poisson", "paper", "gorelick", "sdf", "one-segment", "human"};
   std::vector<std::string> categories;
-  int per_category = 0, jobs = 1;
+  int per_category = 0, skip_per_category = 0, jobs = 1;
   int resolution = CGAL_ext::defaults::voxel_resolution;
   double exit_threshold = -1, min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
   double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
-  bool refine = true, edge_length_weighting = false;
+  bool refine = true, edge_length_weighting = false, last_high = false;
+  std::string core; // empty: the strategy's default
 };
 
 std::vector<std::string> split(const std::string& s, char sep)
@@ -189,6 +192,11 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
   if(method == "poisson" || method == "paper" || method == "gorelick" || method == "poisson-k") {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
     const bool paper = method == "paper";
+    const CGAL_ext::Core_face_selection core =
+        o.core == "max-signature"   ? CGAL_ext::Core_face_selection::MAX_SIGNATURE
+        : o.core == "deepest-voxel" ? CGAL_ext::Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
+        : paper                     ? CGAL_ext::Core_face_selection::MAX_SIGNATURE
+                                    : CGAL_ext::defaults::core_face_selection;
     const double threshold = o.exit_threshold >= 0 ? o.exit_threshold
                              : paper ? CGAL_ext::defaults::paper_exit_threshold
                                      : CGAL_ext::defaults::exit_threshold;
@@ -201,7 +209,9 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
                                             : CGAL_ext::Decomposition_strategy::ALL_BRANCHES) |
             P::exit_threshold(threshold) | P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) |
             P::refinement_band(o.band) | P::max_part_fraction(o.max_part_fraction) |
-            P::refinement_edge_length_weighting(o.edge_length_weighting));
+            P::refinement_edge_length_weighting(o.edge_length_weighting) |
+            P::core_face_selection(core) |
+            P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::Peak_face_rule::COUNT));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);
   } else if(method == "sdf" || method == "sdf-k") {
@@ -234,6 +244,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
 std::string fmt(double v, int precision = 3)
 {
   if(!std::isfinite(v)) return "-";
+  if(v == 0) v = 0; // no "-0.000"
   std::ostringstream s;
   s << std::fixed << std::setprecision(precision) << v;
   return s.str();
@@ -263,6 +274,7 @@ int main(int argc, char** argv)
       else if(a == "--methods") o.methods = split(value(), ',');
       else if(a == "--categories") o.categories = split(value(), ',');
       else if(a == "--per-category") o.per_category = std::stoi(value());
+      else if(a == "--skip-per-category") o.skip_per_category = std::stoi(value());
       else if(a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
       else if(a == "--resolution") o.resolution = std::stoi(value());
       else if(a == "--exit-threshold") o.exit_threshold = std::stod(value());
@@ -271,6 +283,8 @@ int main(int argc, char** argv)
       else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
       else if(a == "--no-refine") o.refine = false;
       else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
+      else if(a == "--core") o.core = value();
+      else if(a == "--last-high-peak") o.last_high = true;
       else throw std::runtime_error("unknown option " + a);
     }
     if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");
@@ -325,11 +339,12 @@ int main(int argc, char** argv)
         double v;
         while(in >> v) nseg.push_back(static_cast<int>(std::lround(v)));
       }
-    std::map<std::string, int> taken;
+    std::map<std::string, int> taken, seen;
     std::vector<Model> selected;
     for(Model& m : models) {
       if(!o.categories.empty() && std::find(o.categories.begin(), o.categories.end(), m.category) == o.categories.end())
         continue;
+      if(seen[m.category]++ < o.skip_per_category) continue;
       if(o.per_category > 0 && taken[m.category] >= o.per_category) continue;
       m.mesh = root + "/" + std::to_string(m.id) + ".off";
       const std::string dir = root + "/Benchmark/" + std::to_string(m.id);

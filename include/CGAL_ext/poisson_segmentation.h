@@ -102,6 +102,16 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.3 with `ALL_BRANCHES`, the paper's 0.4 with `PAPER`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{core_face_selection}
+///     \cgalParamDescription{where the decomposition starts: the face of maximum signature (Eq. 10) or the face nearest the deepest voxel}
+///     \cgalParamType{`CGAL_ext::Core_face_selection`}
+///     \cgalParamDefault{`NEAREST_TO_DEEPEST_VOXEL` with `ALL_BRANCHES`, the paper's `MAX_SIGNATURE` with `PAPER`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{peak_face_rule}
+///     \cgalParamDescription{the paper's N1-th face from the core, or the last face above Otsu's threshold}
+///     \cgalParamType{`CGAL_ext::Peak_face_rule`}
+///     \cgalParamDefault{`Peak_face_rule::COUNT`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{min_part_size}
 ///     \cgalParamDescription{parts with fewer faces than this fraction of their component are merged back}
 ///     \cgalParamType{double}
@@ -120,7 +130,7 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///   \cgalParamNBegin{refinement_band}
 ///     \cgalParamDescription{half-width TH of the refinement band, times the square root of the part's area}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{0.3}
+///     \cgalParamDefault{0.45}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_convex_weight}
 ///     \cgalParamDescription{eta of Eq. 14 on convex edges (1 on concave ones)}
@@ -178,6 +188,7 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   dp.exit_threshold = choose_parameter(get_parameter(np, internal_np::exit_threshold),
                                        dp.strategy == Decomposition_strategy::PAPER ? defaults::paper_exit_threshold
                                                                                     : defaults::exit_threshold);
+  dp.peak_rule = choose_parameter(get_parameter(np, internal_np::peak_face_rule), Peak_face_rule::COUNT);
   dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
   const double min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
   const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
@@ -186,6 +197,12 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   rp.convex_weight = choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
   rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
                                               defaults::refinement_edge_length_weighting);
+  // The paper's strategy is the paper's throughout: Eq. 10's core face.
+  const Core_face_selection core_selection =
+      choose_parameter(get_parameter(np, internal_np::core_face_selection),
+                       dp.strategy == Decomposition_strategy::PAPER ? Core_face_selection::MAX_SIGNATURE
+                                                                    : defaults::core_face_selection);
+  const int ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
   const double gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
   std::vector<Decomposition_step>* log = internal::decomposition_log_target(get_parameter(np, internal_np::decomposition_log));
 
@@ -231,6 +248,9 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
     else {
       const std::size_t before = log ? log->size() : 0;
       std::vector<Decomposition_step> component_log;
+      dp.core_face = core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
+                         ? deepest_voxel_core_face(dual, r.geometry, r.grid, r.solution.potential, ring, r.face_signature, mask)
+                         : max_signature_face(r.face_signature, mask);
       recursive_decomposition(dual, r.face_signature, mask, dp, local, &component_log);
       stats.decomposition_steps += component_log.size();
       if(log) log->insert(log->begin() + static_cast<std::ptrdiff_t>(before), component_log.begin(), component_log.end());

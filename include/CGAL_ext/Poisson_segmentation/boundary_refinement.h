@@ -23,7 +23,7 @@ struct Refinement_parameters
 {
   /// Half-width TH of the search band around a part's boundary, as a multiple of the square
   /// root of the part's area; clamped on each side to half the deepest face of that side.
-  double band = 0.3;
+  double band = 0.45;
   /// eta of Eq. 14 for convex edges (concave edges have 1): cuts prefer concave creases.
   double convex_weight = 0.3;
   /// Multiply each capacity by the shared edge's length relative to the band's mean edge length,

@@ -42,6 +42,16 @@ enum class Segmentation_method {
   GORELICK
 };
 
+/// How the core face is chosen.
+enum class Core_face_selection {
+  /// The paper's Eq. 10: the face of maximum signature. At a concave junction the k-ring
+  /// maximum reaches deep into the body, so this face often sits where a limb meets the torso.
+  MAX_SIGNATURE,
+  /// The face nearest to the deepest voxel (maximum of U) of the volume the component encloses:
+  /// the middle of the main body.
+  NEAREST_TO_DEEPEST_VOXEL
+};
+
 /// Thrown by the library for input it cannot process (empty mesh, non-finite coordinates,
 /// non-triangle faces where triangles are needed, no inside voxel, a grid too large).
 class Invalid_input_error : public std::invalid_argument
@@ -87,6 +97,8 @@ enum gorelick_fraction_t { gorelick_fraction };
 enum segmentation_statistics_t { segmentation_statistics };
 enum decomposition_log_t { decomposition_log };
 enum signature_map_t { signature_map };
+enum core_face_selection_t { core_face_selection };
+enum peak_face_rule_t { peak_face_rule };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -156,6 +168,8 @@ CGAL_EXT_NAMED_PARAMETER(gorelick_fraction)
 CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
 CGAL_EXT_NAMED_PARAMETER(decomposition_log)
 CGAL_EXT_NAMED_PARAMETER(signature_map)
+CGAL_EXT_NAMED_PARAMETER(core_face_selection)
+CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -175,6 +189,8 @@ constexpr int signature_ring = 2;
 constexpr double maximum_voxels = 1.2e9;
 /// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README).
 constexpr double exit_threshold = 0.3;
+/// The core face of the package's strategy: robust to junction spikes (README).
+constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
 /// The paper's exit threshold, the default of the `PAPER` strategy.
 constexpr double paper_exit_threshold = 0.4;
 /// Parts with fewer faces than this fraction of their connected component are merged back.
@@ -183,7 +199,7 @@ constexpr double min_part_size = 0.01;
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;
 /// Half-width of the refinement band, as a multiple of the square root of the part's area.
-constexpr double refinement_band = 0.3;
+constexpr double refinement_band = 0.45;
 /// eta of Eq. 14 for convex edges (1 for concave ones).
 constexpr double refinement_convex_weight = 0.3;
 constexpr bool refinement_edge_length_weighting = false;

@@ -5,6 +5,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
 #define CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
 
+#include <CGAL_ext/Poisson_segmentation/core_face.h>
 #include <CGAL_ext/Poisson_segmentation/dual_graph.h>
 
 #include <algorithm>
@@ -24,6 +25,15 @@ enum class Decomposition_strategy {
   ALL_BRANCHES
 };
 
+/// Where along the geodesic path core -> far the peak face f_p lies.
+enum class Peak_face_rule {
+  /// The paper's 5.2: the N1-th face from the core, N1 the number of faces above Otsu's threshold.
+  COUNT,
+  /// The last face above the threshold, counted from the core: where the signature finally
+  /// drops, so that a limb is not cut short when the path runs long over the body.
+  LAST_HIGH
+};
+
 /// One pass of the loop, for logs and the examples.
 struct Decomposition_step
 {
@@ -33,7 +43,8 @@ struct Decomposition_step
   double threshold = 0;        ///< Otsu's threshold, in signature units
   double w1 = 0, w2 = 0;       ///< mean signature above and below the threshold on the path
   double w_diff = 0;           ///< |w1 - w2| / max(w1, w2) (Eq. 12)
-  bool cut = false;            ///< a new part was made
+  bool cut = false;            ///< faces were cut off the main part
+  int extends_part = 0;        ///< > 0: the cut extends this earlier part (a stump), no new part
   std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
   const char* reason = "";     ///< why no part was made
 };
@@ -74,12 +85,17 @@ inline int otsu_threshold_bin(const std::vector<double>& values, double lo, doub
 struct Path_split
 {
   std::size_t high_count = 0; ///< N1
+  std::size_t last_high = 0;  ///< index of the last face above the threshold
   double threshold = 0;       ///< in signature units
   double w1 = 0, w2 = 0;      ///< mean of the high class SF1 and of the low class SF2
   double w_diff = 0;          ///< |w1 - w2| / max(w1, w2), 0 when both are 0
 
-  /// Index along the path of the peak face f_p: the N1-th face from the core.
-  std::size_t peak_index() const { return high_count == 0 ? 0 : high_count - 1; }
+  /// Index along the path of the peak face f_p.
+  std::size_t peak_index(Peak_face_rule rule = Peak_face_rule::COUNT) const
+  {
+    if(rule == Peak_face_rule::LAST_HIGH) return last_high;
+    return high_count == 0 ? 0 : high_count - 1;
+  }
 };
 
 inline Path_split split_path(const std::vector<double>& path_signature)
@@ -92,10 +108,12 @@ inline Path_split split_path(const std::vector<double>& path_signature)
   s.threshold = lo + (hi - lo) * (t + 1) / 255.0;
   double sum1 = 0, sum2 = 0;
   std::size_t n2 = 0;
-  for(double v : path_signature) {
+  for(std::size_t i = 0; i < path_signature.size(); ++i) {
+    const double v = path_signature[i];
     const int b = hi > lo ? (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo)))) : 0;
     if(b > t) {
       ++s.high_count;
+      s.last_high = i;
       sum1 += v;
     } else {
       ++n2;
@@ -104,9 +122,36 @@ inline Path_split split_path(const std::vector<double>& path_signature)
   }
   s.w1 = s.high_count ? sum1 / s.high_count : 0;
   s.w2 = n2 ? sum2 / n2 : 0;
+  // With one class empty there is no split: nothing differs.
   const double m = (std::max)(s.w1, s.w2);
-  s.w_diff = m > 0 ? std::abs(s.w1 - s.w2) / m : 0;
+  s.w_diff = s.high_count > 0 && n2 > 0 && m > 0 ? std::abs(s.w1 - s.w2) / m : 0;
   return s;
+}
+
+/// The part (label >= 1) most often met within `rings` dual rings around `face`, 0 for none.
+inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std::size_t face, int rings)
+{
+  std::vector<std::size_t> frontier = {face}, next;
+  std::vector<std::size_t> seen = {face};
+  std::vector<std::size_t> count;
+  for(int r = 0; r < rings; ++r) {
+    next.clear();
+    for(std::size_t f : frontier)
+      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+        if(std::find(seen.begin(), seen.end(), g) != seen.end()) return;
+        seen.push_back(g);
+        next.push_back(g);
+        if(label[g] >= 1) {
+          if(count.size() <= static_cast<std::size_t>(label[g])) count.resize(label[g] + 1, 0);
+          ++count[label[g]];
+        }
+      });
+    frontier.swap(next);
+  }
+  int best = 0;
+  for(std::size_t l = 1; l < count.size(); ++l)
+    if(count[l] > (best ? count[best] : 0)) best = static_cast<int>(l);
+  return best;
 }
 
 /// Parameters of the recursive decomposition.
@@ -115,6 +160,9 @@ struct Decomposition_parameters
   Decomposition_strategy strategy = Decomposition_strategy::ALL_BRANCHES;
   double exit_threshold = 0.3;     ///< a branch is cut when w_diff >= this
   double max_part_fraction = 0.5;  ///< no part may take more of the component's faces
+  Peak_face_rule peak_rule = Peak_face_rule::COUNT;
+  /// The core face; the default (the number of faces or more) is the paper's Eq. 10.
+  std::size_t core_face = std::numeric_limits<std::size_t>::max();
 };
 
 /// The coarse decomposition of the faces with `in_component[f]` (one connected component):
@@ -128,13 +176,14 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   label.assign(n, -1);
   std::vector<char> remaining = in_component; // F_R
   std::vector<char> candidate = in_component; // faces that may still be f_far
-  std::size_t component_size = 0, core = n;
+  std::size_t component_size = 0;
   for(std::size_t f = 0; f < n; ++f) {
     if(!in_component[f]) continue;
     label[f] = 0;
     ++component_size;
-    if(core == n || signature[f] > signature[core]) core = f; // Eq. 10, lowest index on ties
   }
+  const std::size_t core =
+      p.core_face < n && in_component[p.core_face] ? p.core_face : max_signature_face(signature, in_component);
   if(core == n) return 0;
   candidate[core] = 0;
 
@@ -166,7 +215,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     step.w1 = split.w1;
     step.w2 = split.w2;
     step.w_diff = split.w_diff;
-    step.peak_face = path[split.peak_index()];
+    step.peak_face = path[split.peak_index(p.peak_rule)];
 
     // The candidate part: faces closer to f_far than f_p is (the text's rule; Table 1's
     // Geod(f_j, f_p) is a typo). It is connected: shortest paths to f_far stay inside it.
@@ -176,6 +225,9 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     for(std::size_t f = 0; f < n; ++f)
       if(remaining[f] && from_far[f] < radius) branch.push_back(f);
     step.part_faces = branch.size();
+    // A branch given up reaches at least as far as the paper's peak face: with the last-high
+    // rule a spike near the tip would otherwise give up a few faces per pass.
+    const double give_up_radius = (std::max)(radius, from_far[path[split.peak_index(Peak_face_rule::COUNT)]]);
 
     bool accept = split.w_diff >= p.exit_threshold;
     if(!accept) step.reason = "w_diff below the exit threshold";
@@ -191,13 +243,17 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       accept = false;
       step.reason = "the part would exceed the largest part fraction";
     }
+    // A far face next to an earlier cut is the stump of that part (its cut fell short), not an
+    // extremity of its own: the branch extends that part (not in the paper's strategy).
+    const int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept ? adjacent_part(d, label, far, 2) : 0;
     step.cut = accept;
+    step.extends_part = stump_of;
     if(log) log->push_back(step);
 
     if(accept) {
-      ++parts;
+      const int target = stump_of > 0 ? stump_of : ++parts;
       for(std::size_t f : branch) {
-        label[f] = parts;
+        label[f] = target;
         remaining[f] = 0;
         candidate[f] = 0;
       }
@@ -205,7 +261,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     } else {
       if(p.strategy == Decomposition_strategy::PAPER) break;
       // The branch stays in the main part and offers no further far face.
-      for(std::size_t f : branch) candidate[f] = 0;
+      for(std::size_t f = 0; f < n; ++f)
+        if(remaining[f] && from_far[f] < give_up_radius) candidate[f] = 0;
       candidate[far] = 0;
     }
   }

@@ -1,0 +1,95 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Where the decomposition starts: the core face (paper Eq. 10), or a choice robust to the
+// signature's spikes at concave junctions.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H
+#define CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H
+
+#include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
+#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/mesh_triangles.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+
+#include <array>
+#include <cstddef>
+#include <limits>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// The face of maximum signature among the faces with `in_component[f]` (lowest index on ties);
+/// the number of faces when there is none.
+inline std::size_t max_signature_face(const std::vector<double>& signature, const std::vector<char>& in_component)
+{
+  std::size_t core = signature.size();
+  for(std::size_t f = 0; f < signature.size(); ++f)
+    if(in_component[f] && (core == signature.size() || signature[f] > signature[core])) core = f;
+  return core;
+}
+
+/// The face of the component nearest (by centroid) to the deepest inside voxel of the voxel
+/// component that the component's maximum-signature face reads its signature from. Falls back
+/// to the maximum-signature face when no inside voxel is in reach.
+inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::Mesh_geometry& geometry,
+                                           const Voxel_grid& grid, const std::vector<double>& potential, int ring,
+                                           const std::vector<double>& signature, const std::vector<char>& in_component)
+{
+  const std::size_t fallback = max_signature_face(signature, in_component);
+  if(fallback == signature.size()) return fallback;
+  // The inside voxel of highest U around the fallback face's vertices: a voxel of the right body.
+  std::size_t seed = grid.number_of_voxels();
+  for(std::size_t v : geometry.faces[fallback]) {
+    int c[3];
+    for(int a = 0; a < 3; ++a) c[a] = grid.cell(a, geometry.points[v][a]);
+    for(int k = (std::max)(0, c[2] - ring); k <= (std::min)(grid.size(2) - 1, c[2] + ring); ++k)
+      for(int j = (std::max)(0, c[1] - ring); j <= (std::min)(grid.size(1) - 1, c[1] + ring); ++j)
+        for(int i = (std::max)(0, c[0] - ring); i <= (std::min)(grid.size(0) - 1, c[0] + ring); ++i) {
+          const std::size_t x = grid.index(i, j, k);
+          if(grid.is_inside(x) && (seed == grid.number_of_voxels() || potential[x] > potential[seed])) seed = x;
+        }
+  }
+  if(seed == grid.number_of_voxels()) return fallback;
+  // The deepest voxel of the seed's 6-connected inside region.
+  std::vector<char> seen(grid.number_of_voxels(), 0);
+  std::vector<std::size_t> stack = {seed};
+  seen[seed] = 1;
+  std::size_t deepest = seed;
+  const std::size_t nx = static_cast<std::size_t>(grid.size(0)), nxy = nx * static_cast<std::size_t>(grid.size(1));
+  const std::size_t step[3] = {1, nx, nxy};
+  while(!stack.empty()) {
+    const std::size_t x = stack.back();
+    stack.pop_back();
+    if(potential[x] > potential[deepest]) deepest = x;
+    const std::size_t coord[3] = {x % nx, (x / nx) % static_cast<std::size_t>(grid.size(1)), x / nxy};
+    for(int a = 0; a < 3; ++a) {
+      // Inside voxels never touch the grid's border (it has a margin), but stay safe.
+      if(coord[a] > 0 && grid.is_inside(x - step[a]) && !seen[x - step[a]]) {
+        seen[x - step[a]] = 1;
+        stack.push_back(x - step[a]);
+      }
+      if(coord[a] + 1 < static_cast<std::size_t>(grid.size(a)) && grid.is_inside(x + step[a]) && !seen[x + step[a]]) {
+        seen[x + step[a]] = 1;
+        stack.push_back(x + step[a]);
+      }
+    }
+  }
+  const std::array<double, 3> p = {{grid.centre(0, static_cast<int>(deepest % nx)),
+                                    grid.centre(1, static_cast<int>((deepest / nx) % static_cast<std::size_t>(grid.size(1)))),
+                                    grid.centre(2, static_cast<int>(deepest / nxy))}};
+  std::size_t core = fallback;
+  double best = std::numeric_limits<double>::infinity();
+  for(std::size_t f = 0; f < d.number_of_faces(); ++f) {
+    if(!in_component[f]) continue;
+    const auto q = internal::sub(d.centroid[f], p);
+    const double dist = internal::dot3(q, q);
+    if(dist < best) {
+      best = dist;
+      core = f;
+    }
+  }
+  return core;
+}
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H

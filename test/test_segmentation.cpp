@@ -1,0 +1,320 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stages 4 and 5 and the public poisson_segmentation(): Otsu and the peak face on hand-made
+// sequences, generated shapes with known parts, invariance, determinism, refinement, and the
+// decisions the paper leaves open.
+
+#include "test_support.h"
+
+#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <CGAL/Polygon_mesh_processing/transform.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/copy_face_graph.h>
+
+#include <map>
+#include <set>
+
+using namespace test_support;
+namespace P = CGAL_ext::parameters;
+
+namespace {
+
+template <typename NP>
+std::vector<std::size_t> segment(const Mesh& m, const NP& np, std::size_t* parts = nullptr)
+{
+  Mesh copy = m;
+  auto labels = copy.add_property_map<Mesh::Face_index, std::size_t>("f:label", 0).first;
+  const std::size_t k = CGAL_ext::poisson_segmentation(copy, labels, np);
+  if(parts) *parts = k;
+  std::vector<std::size_t> result;
+  for(auto f : copy.faces()) result.push_back(labels[f]);
+  return result;
+}
+
+std::vector<std::size_t> segment(const Mesh& m, std::size_t* parts = nullptr)
+{
+  return segment(m, CGAL::parameters::default_values(), parts);
+}
+
+std::vector<std::size_t> known_labels(const CGAL_ext::Triangle_soup& soup)
+{
+  return std::vector<std::size_t>(soup.labels.begin(), soup.labels.end());
+}
+
+Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
+{
+  Mesh r = m;
+  CGAL::Polygon_mesh_processing::transform(t, r);
+  return r;
+}
+
+// Boundary between labels: total shared-edge length and mean signed crease measure
+// (+(1 - cos) on concave edges, -(1 - cos) on convex ones).
+std::pair<double, double> boundary_measure(const CGAL_ext::Dual_graph& d, const std::vector<std::size_t>& label)
+{
+  double length = 0, crease = 0;
+  std::size_t edges = 0;
+  for(std::size_t f = 0; f < d.number_of_faces(); ++f)
+    d.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::Dual_edge& e) {
+      if(g < f || label[f] == label[g]) return;
+      length += e.shared_edge_length;
+      crease += (e.concave ? 1 : -1) * (1 - e.cos_angle);
+      ++edges;
+    });
+  return {length, edges ? crease / edges : 0.0};
+}
+
+} // namespace
+
+TEST(Otsu, SplitsTwoLevelsAndLocatesThePeakFace)
+{
+  const auto s = CGAL_ext::split_path({9, 9, 9, 9, 9, 1, 1, 1});
+  EXPECT_EQ(s.high_count, 5u);
+  EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::COUNT), 4u);
+  EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::LAST_HIGH), 4u);
+  EXPECT_DOUBLE_EQ(s.w1, 9.0);
+  EXPECT_DOUBLE_EQ(s.w2, 1.0);
+  EXPECT_DOUBLE_EQ(s.w_diff, 8.0 / 9.0);
+  EXPECT_GT(s.threshold, 1.0);
+  EXPECT_LT(s.threshold, 9.0);
+}
+
+TEST(Otsu, CountAndLastHighDifferOnANoisyPath)
+{
+  // High values come back near the far end: the paper counts N1 = 5 faces from the core and
+  // lands on a low face; the last-high rule takes the face of value 12.
+  const auto s = CGAL_ext::split_path({10, 11, 10, 9, 3, 2, 3, 12, 2});
+  EXPECT_EQ(s.high_count, 5u);
+  EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::COUNT), 4u);
+  EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::LAST_HIGH), 7u);
+  EXPECT_NEAR(s.w1, 52.0 / 5, 1e-12);
+  EXPECT_NEAR(s.w2, 10.0 / 4, 1e-12);
+}
+
+TEST(Otsu, ConstantAndEmptyPathsDoNotSplit)
+{
+  EXPECT_EQ(CGAL_ext::split_path({5, 5, 5, 5}).high_count, 0u);
+  EXPECT_EQ(CGAL_ext::split_path({5, 5, 5, 5}).w_diff, 0.0);
+  EXPECT_EQ(CGAL_ext::split_path({}).high_count, 0u);
+  EXPECT_EQ(CGAL_ext::split_path({0, 0, 0}).w_diff, 0.0); // all-zero signatures: no division by 0
+  // Two equal classes: every threshold between them is optimal; the lowest is taken.
+  EXPECT_EQ(CGAL_ext::otsu_threshold_bin({0, 0, 1, 1}, 0, 1), 0);
+}
+
+TEST(Segmentation, RecoversTheLimbsOfGeneratedShapes)
+{
+  for(int limbs = 1; limbs <= 8; ++limbs) {
+    const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(limbs));
+    std::size_t parts = 0;
+    const auto labels = segment(to_mesh(soup), &parts);
+    EXPECT_EQ(parts, static_cast<std::size_t>(limbs) + 1) << limbs << " limbs";
+    EXPECT_LT(CGAL_ext::rand_index_error(labels, known_labels(soup)), 0.03) << limbs << " limbs";
+    // The main part (label 0) is the torso.
+    std::size_t torso = 0, torso_main = 0;
+    for(std::size_t f = 0; f < labels.size(); ++f)
+      if(soup.labels[f] == 0) {
+        ++torso;
+        torso_main += labels[f] == 0;
+      }
+    EXPECT_GT(torso_main, 0.95 * torso) << limbs << " limbs";
+  }
+}
+
+TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  std::vector<CGAL_ext::Decomposition_step> log;
+  std::size_t parts = 0;
+  segment(m, P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER) | P::decomposition_log(&log) |
+                 P::min_part_size(0.0) | P::refine_boundaries(false),
+          &parts);
+  ASSERT_FALSE(log.empty());
+  for(std::size_t i = 0; i + 1 < log.size(); ++i) {
+    EXPECT_TRUE(log[i].cut) << i;
+    EXPECT_GE(log[i].w_diff, CGAL_ext::defaults::paper_exit_threshold) << i; // the paper's 0.4 by default
+    EXPECT_EQ(log[i].extends_part, 0) << i;
+  }
+  EXPECT_FALSE(log.back().cut);
+  EXPECT_EQ(parts, log.size()); // every pass but the last cut a part, plus the main part
+
+  // The package's strategy goes on past failed branches and finds more parts.
+  std::vector<CGAL_ext::Decomposition_step> all;
+  std::size_t more = 0;
+  segment(m, P::decomposition_log(&all), &more);
+  EXPECT_GT(all.size(), log.size());
+  EXPECT_GT(more, parts);
+  std::size_t failed = 0;
+  for(const auto& s : all) failed += !s.cut;
+  EXPECT_GT(failed, 1u);
+}
+
+TEST(Segmentation, ConsistentUnderRigidMotionScaleAndShear)
+{
+  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5));
+  const Mesh m = to_mesh(soup);
+  const auto reference = segment(m);
+  const double c = std::cos(0.6), s = std::sin(0.6);
+  const std::vector<std::pair<const char*, Kernel::Aff_transformation_3>> transforms = {
+      {"translation", Kernel::Aff_transformation_3(CGAL::TRANSLATION, Kernel::Vector_3(5.5, -2.25, 1.0))},
+      {"rotation", Kernel::Aff_transformation_3(c, -s, 0, s, c, 0, 0, 0, 1)},
+      {"rotation about x", Kernel::Aff_transformation_3(1, 0, 0, 0, c, -s, 0, s, c)},
+      {"scale", Kernel::Aff_transformation_3(CGAL::SCALING, 7.3)},
+      {"shear", Kernel::Aff_transformation_3(1, 0.15, 0, 0, 1, 0, 0, 0, 1)}};
+  for(const auto& t : transforms) {
+    std::size_t parts = 0;
+    const auto labels = segment(transformed(m, t.second), &parts);
+    EXPECT_EQ(parts, 6u) << t.first;
+    EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.02) << t.first;
+  }
+}
+
+TEST(Segmentation, ConsistentOnRealMeshesUnderRotation)
+{
+  // Real meshes make discrete choices (which branch is cut first, where f_p falls) that a
+  // rotation of the grid can flip; the bound says the segmentations stay largely the same
+  // (one segment against the elephant's parts scores about 0.5).
+  for(const char* name : {"elephant.off", "dino.off", "camel.off"}) {
+    Mesh m;
+    REQUIRE_SAMPLE_MESH(name, m);
+    const auto reference = segment(m);
+    for(double angle : {0.5, 1.2}) {
+      const double c = std::cos(angle), s = std::sin(angle);
+      const auto labels = segment(transformed(m, Kernel::Aff_transformation_3(c, 0, s, 0, 1, 0, -s, 0, c)));
+      EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.25) << name << " rotated by " << angle;
+    }
+    const auto scaled = segment(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, 2.0)));
+    EXPECT_EQ(scaled, reference) << name; // a power-of-two scale changes nothing at all
+  }
+}
+
+TEST(Segmentation, Deterministic)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("dino.off", m);
+  const auto first = segment(m);
+  for(int run = 0; run < 3; ++run) EXPECT_EQ(segment(m), first);
+}
+
+TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
+{
+  std::vector<Mesh> meshes;
+  for(int limbs : {3, 6}) meshes.push_back(to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(limbs))));
+  for(const Mesh& m : meshes) {
+    const auto coarse = segment(m, P::refine_boundaries(false));
+    const auto refined = segment(m);
+    const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+    const auto dual = CGAL_ext::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+    const auto before = boundary_measure(dual, coarse), after = boundary_measure(dual, refined);
+    EXPECT_GT(after.second, before.second + 0.01); // more concave on average
+    EXPECT_LE(after.first, before.first);          // and not longer
+  }
+}
+
+TEST(Segmentation, SurfaceMeshAndPolyhedronAgree)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("hand.off", m);
+  std::size_t parts = 0;
+  const auto labels = segment(m, &parts);
+  CGAL::Polyhedron_3<Kernel> poly;
+  CGAL::copy_face_graph(m, poly);
+  std::map<CGAL::Polyhedron_3<Kernel>::Face_handle, int> poly_labels;
+  const std::size_t poly_parts = CGAL_ext::poisson_segmentation(poly, boost::make_assoc_property_map(poly_labels));
+  EXPECT_EQ(poly_parts, parts);
+  std::size_t f = 0;
+  for(auto fh : faces(poly)) EXPECT_EQ(static_cast<std::size_t>(poly_labels[fh]), labels[f++]);
+  EXPECT_GE(parts, 2u); // CGAL's hand is a fist: the thumb comes off
+}
+
+TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
+{
+  auto big = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
+  auto small = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(2));
+  const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), &k); return k; }();
+  const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), &k); return k; }();
+  // The small shape, shrunk and moved away, after the big one in the same soup.
+  CGAL_ext::Triangle_soup both = big;
+  const std::size_t offset = both.points.size();
+  for(const auto& p : small.points) both.points.push_back({{10 + 0.8 * p[0], 0.8 * p[1], 0.8 * p[2]}});
+  for(const auto& t : small.triangles) both.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  std::size_t parts = 0;
+  const auto labels = segment(to_mesh(both), P::segmentation_statistics(&stats), &parts);
+  EXPECT_EQ(stats.components, 2u);
+  EXPECT_EQ(parts, alone_big + alone_small);
+  ASSERT_EQ(stats.main_part_labels.size(), 2u);
+  EXPECT_EQ(stats.main_part_labels[0], 0u);             // the larger component first
+  EXPECT_EQ(stats.main_part_labels[1], alone_big);
+  std::set<std::size_t> first, second;
+  for(std::size_t f = 0; f < big.triangles.size(); ++f) first.insert(labels[f]);
+  for(std::size_t f = big.triangles.size(); f < labels.size(); ++f) second.insert(labels[f]);
+  for(std::size_t l : first) EXPECT_EQ(second.count(l), 0u);
+  EXPECT_EQ(first.size() + second.size(), parts); // dense
+}
+
+TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
+{
+  // A limb thinner than a voxel has signature 0 (no inside voxel in reach): here limb 2's
+  // faces are set to 0 by hand and the stages run on that signature.
+  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
+  Mesh m = to_mesh(soup);
+  auto w = m.add_property_map<Mesh::Face_index, double>("f:w", 0.0).first;
+  CGAL_ext::poisson_shape_signature(m, w);
+  std::vector<double> signature;
+  for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : w[f]);
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  const auto dual = CGAL_ext::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const std::vector<char> all(signature.size(), 1);
+  std::vector<int> label;
+  CGAL_ext::Decomposition_parameters p;
+  CGAL_ext::recursive_decomposition(dual, signature, all, p, label);
+  std::size_t parts = CGAL_ext::merge_small_parts(dual, label, signature.size() / 100);
+  for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::refine_part_boundary(dual, label, part, {});
+  CGAL_ext::keep_parts_connected(dual, label);
+  parts = CGAL_ext::merge_small_parts(dual, label, signature.size() / 100);
+  EXPECT_EQ(parts, 5u);
+  for(int l : label) {
+    EXPECT_GE(l, 0);
+    EXPECT_LT(l, static_cast<int>(parts));
+  }
+  // The zero limb is a part of its own.
+  std::map<int, std::size_t> of_limb;
+  for(std::size_t f = 0; f < label.size(); ++f)
+    if(soup.labels[f] == 2) ++of_limb[label[f]];
+  const auto best = std::max_element(of_limb.begin(), of_limb.end(),
+                                     [](const auto& a, const auto& b) { return a.second < b.second; });
+  EXPECT_NE(best->first, 0);
+  // A signature that is 0 everywhere: one part, no division by zero.
+  const std::vector<double> zero(signature.size(), 0.0);
+  EXPECT_EQ(CGAL_ext::recursive_decomposition(dual, zero, all, p, label), 1u);
+}
+
+TEST(Segmentation, GorelickBaselineKeepsTheTorsoAsMainPart)
+{
+  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
+  std::size_t parts = 0;
+  const auto labels = segment(to_mesh(soup), P::segmentation_method(CGAL_ext::Segmentation_method::GORELICK), &parts);
+  EXPECT_GE(parts, 5u);
+  std::size_t torso = 0, torso_main = 0;
+  for(std::size_t f = 0; f < labels.size(); ++f)
+    if(soup.labels[f] == 0) {
+      ++torso;
+      torso_main += labels[f] == 0;
+    }
+  EXPECT_GT(torso_main, 0.8 * torso);
+}
+
+TEST(Segmentation, BadParametersThrow)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 2));
+  EXPECT_THROW(segment(m, P::exit_threshold(1.5)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::min_part_size(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::refinement_band(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::max_part_fraction(0.0)), CGAL_ext::Invalid_input_error);
+  // A ball has no limbs: one part.
+  std::size_t parts = 0;
+  segment(m, &parts);
+  EXPECT_EQ(parts, 1u);
+}
