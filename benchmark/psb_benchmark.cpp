@@ -40,7 +40,8 @@ const char* const usage_text =
     "\n"
     "  --methods LIST        comma-separated, from: poisson (ours, defaults), paper (the paper's\n"
     "                        strategy), gorelick (60% baseline), sdf (CGAL's SDF segmentation at its\n"
-    "                        defaults), poisson-k and sdf-k (the benchmark's segment count per model),\n"
+    "                        defaults), sdf-k (SDF with the benchmark's segment count per model:\n"
+    "                        ours has no target count, its parts come from the exit test),\n"
     "                        one-segment, human (each human segmentation against the others)\n"
     "                        (default poisson,paper,gorelick,sdf,one-segment,human)\n"
     "  --categories LIST     only these categories (default all)\n"
@@ -54,7 +55,7 @@ const char* const usage_text =
     "  --manifest FILE       MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)\n"
     "  --resolution N, --exit-threshold T, --min-part-size F, --band B, --no-refine,\n"
     "  --max-part-fraction F, --edge-length-weighting, --last-high-peak,\n"
-    "  --core max-signature|deepest-voxel\n"
+    "  --core max-signature|deepest-voxel, --stump-ratio R\n"
     "                        parameters of poisson and paper (defaults: the library's)\n";
 
 const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
@@ -72,6 +73,7 @@ struct Options
   double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
   bool refine = true, edge_length_weighting = false, last_high = false;
   std::string core; // empty: the strategy's default
+  double stump_ratio = -1;
 };
 
 std::vector<std::string> split(const std::string& s, char sep)
@@ -189,7 +191,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
     total.ok = true;
     return total;
   }
-  if(method == "poisson" || method == "paper" || method == "gorelick" || method == "poisson-k") {
+  if(method == "poisson" || method == "paper" || method == "gorelick") {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
     const bool paper = method == "paper";
     const CGAL_ext::Core_face_selection core =
@@ -211,6 +213,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
             P::refinement_band(o.band) | P::max_part_fraction(o.max_part_fraction) |
             P::refinement_edge_length_weighting(o.edge_length_weighting) |
             P::core_face_selection(core) |
+            P::stump_boundary_ratio(o.stump_ratio >= 0 ? o.stump_ratio : CGAL_ext::defaults::stump_boundary_ratio) |
             P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::Peak_face_rule::COUNT));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);
@@ -284,6 +287,7 @@ int main(int argc, char** argv)
       else if(a == "--no-refine") o.refine = false;
       else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
       else if(a == "--core") o.core = value();
+      else if(a == "--stump-ratio") o.stump_ratio = std::stod(value());
       else if(a == "--last-high-peak") o.last_high = true;
       else throw std::runtime_error("unknown option " + a);
     }

@@ -4,6 +4,7 @@
 //
 //   shape_signature [MESH] [OUTPUT.ply]     (default: CGAL's elephant, signature.ply)
 
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_shape_signature.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -51,8 +52,8 @@ int main(int argc, char** argv)
   auto colour = mesh.add_property_map<Mesh::Face_index, Color>("f:color").first;
   for(auto f : mesh.faces()) {
     const double t = hi > lo ? (signature[f] - lo) / (hi - lo) : 0.0;
-    colour[f] = Color(static_cast<unsigned char>(255 * t), static_cast<unsigned char>(255 * (1 - std::abs(2 * t - 1))),
-                      static_cast<unsigned char>(255 * (1 - t)));
+    const auto c = CGAL_ext::heat_colour(t);
+    colour[f] = Color(c[0], c[1], c[2]);
   }
   std::ofstream out(output);
   if(!out || !CGAL::IO::write_PLY(out, mesh)) {

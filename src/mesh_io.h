@@ -118,19 +118,6 @@ inline void write_coloured_ply(const std::string& path, const Input_mesh& in,
   });
 }
 
-/// A perceptually ordered blue-to-red heat colour for t in [0, 1].
-inline std::array<unsigned char, 3> heat_colour(double t)
-{
-  t = std::min(1.0, std::max(0.0, t));
-  const double stops[5][3] = {{49, 54, 149}, {116, 173, 209}, {255, 255, 191}, {244, 109, 67}, {165, 0, 38}};
-  const double s = t * 4;
-  const int i = std::min(3, static_cast<int>(s));
-  const double u = s - i;
-  std::array<unsigned char, 3> c;
-  for(int a = 0; a < 3; ++a) c[a] = static_cast<unsigned char>(stops[i][a] + u * (stops[i + 1][a] - stops[i][a]) + 0.5);
-  return c;
-}
-
 } // namespace tools
 
 #endif // CGAL_EXT_SRC_MESH_IO_H

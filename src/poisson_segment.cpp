@@ -4,6 +4,7 @@
 
 #include "mesh_io.h"
 
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/Poisson_segmentation/generated_shapes.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
@@ -204,17 +205,6 @@ tools::Input_mesh generated_mesh()
   return in;
 }
 
-// Colours that tell neighbouring parts apart: golden-angle hues.
-std::array<unsigned char, 3> part_colour(std::size_t label)
-{
-  const double h = std::fmod(label * 0.618033988749895, 1.0) * 6, s = label == 0 ? 0.25 : 0.65, v = 0.95;
-  const int i = static_cast<int>(h) % 6;
-  const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
-  const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
-  return {{static_cast<unsigned char>(255 * rgb[i][0]), static_cast<unsigned char>(255 * rgb[i][1]),
-           static_cast<unsigned char>(255 * rgb[i][2])}};
-}
-
 // Per-face values of the triangulated mesh back on the input's faces.
 std::vector<double> per_input_face_mean(const tools::Input_mesh& in, const std::vector<double>& value)
 {
@@ -291,10 +281,16 @@ int run(const Options& o)
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
   }
+  double seconds_sdf_values = 0;
   if(o.method == "sdf" && !o.signature_only) {
-    const auto sdf_start = clock::now();
+    // What segmentation_via_sdf_values does, at CGAL's defaults, in its two stages.
+    auto sdf_start = clock::now();
+    auto sdf_map = in.mesh.add_property_map<Face, double>("f:sdf", 0.0).first;
+    CGAL::sdf_values(in.mesh, sdf_map);
+    seconds_sdf_values = CGAL_ext::internal::seconds_since(sdf_start);
+    sdf_start = clock::now();
     auto segment_map = in.mesh.add_property_map<Face, std::size_t>("f:sdf_segment", 0).first;
-    parts = CGAL::segmentation_via_sdf_values(in.mesh, segment_map);
+    parts = CGAL::segmentation_from_sdf_values(in.mesh, sdf_map, segment_map);
     seconds_sdf = CGAL_ext::internal::seconds_since(sdf_start);
     for(Face f : in.mesh.faces()) triangle_label[f.idx()] = segment_map[f];
   }
@@ -316,8 +312,8 @@ int run(const Options& o)
   if(!o.ply_file.empty()) {
     std::vector<std::array<unsigned char, 3>> colour(signature.size());
     for(std::size_t f = 0; f < signature.size(); ++f)
-      colour[f] = o.signature_only ? tools::heat_colour(max_signature > 0 ? signature[f] / max_signature : 0)
-                                   : part_colour(label[f]);
+      colour[f] = o.signature_only ? CGAL_ext::heat_colour(max_signature > 0 ? signature[f] / max_signature : 0)
+                                   : CGAL_ext::label_colour(label[f]);
     tools::write_coloured_ply(o.ply_file, in, colour);
   }
   const double seconds_write = CGAL_ext::internal::seconds_since(write_start);
@@ -344,7 +340,7 @@ int run(const Options& o)
       << ", \"solve\": " << sig.seconds_solve << ", \"signature\": " << sig.seconds_signature
       << ", \"dual_graph\": " << stats.seconds_dual_graph << ", \"decomposition\": " << stats.seconds_decomposition
       << ", \"refinement\": " << stats.seconds_refinement;
-    if(o.method == "sdf") j << ", \"sdf\": " << seconds_sdf;
+    if(o.method == "sdf") j << ", \"sdf_values\": " << seconds_sdf_values << ", \"sdf_segmentation\": " << seconds_sdf;
     j << ", \"write\": " << seconds_write << "}}";
     std::cout << j.str() << std::endl;
   } else {

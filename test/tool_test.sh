@@ -72,7 +72,21 @@ expect "json fields" grep -q '"faces": 6.*"resolution": 64.*"inside_voxels": [1-
 expect "ply faces" grep -q "element face 6" "$work/cube.ply"
 check "unwritable output" 1 "$tool" --signature /nonexistent/dir/x.sig "$work/cube.off"
 
-check "generated shape" 0 "$tool" --json
+check "bad method" 2 "$tool" --method magic
+check "bad strategy" 2 "$tool" --strategy greedy
+check "bad exit threshold" 2 "$tool" --exit-threshold 2
+check "quads segmented" 0 "$tool" --seg "$work/cube.seg" "$work/cube.off"
+expect "one label per quad" test "$(wc -l <"$work/cube.seg")" -eq 6
+
+check "generated shape" 0 "$tool" --json --seg "$work/gen.seg"
+expect "json segmentation fields" grep -q '"parts": 6.*"decomposition": .*"refinement": ' "$work/out"
+expect "labels dense from 0" test "$(sort -n "$work/gen.seg" | uniq | tr '\n' ' ')" = "0 1 2 3 4 5 "
+for method in gorelick sdf; do
+  check "method $method" 0 "$tool" --method "$method" --seg "$work/gen_$method.seg" --json
+done
+check "paper strategy" 0 "$tool" --strategy paper --no-refine --seg "$work/gen_paper.seg"
+check "signature only" 0 "$tool" --signature-only --seg "$work/none.seg" --signature "$work/gen.sig"
+expect "no labels in signature-only mode" test ! -e "$work/none.seg"
 if [ -n "$meshes" ] && [ -f "$meshes/elephant.off" ]; then
   for v in aabb zbuffer side-of-mesh; do
     check "elephant $v" 0 "$tool" --voxelizer "$v" --signature "$work/e_$v.sig" "$meshes/elephant.off"
@@ -81,6 +95,26 @@ if [ -n "$meshes" ] && [ -f "$meshes/elephant.off" ]; then
   expect "aabb equals side-of-mesh" cmp -s "$work/e_aabb.sig" "$work/e_side-of-mesh.sig"
   check "elephant deterministic" 0 "$tool" --signature "$work/e_again.sig" "$meshes/elephant.off"
   expect "same output twice" cmp -s "$work/e_aabb.sig" "$work/e_again.sig"
+  check "elephant segmented" 0 "$tool" --seg "$work/e1.seg" "$meshes/elephant.off"
+  check "elephant segmented again" 0 "$tool" --seg "$work/e2.seg" "$meshes/elephant.off"
+  expect "same labels twice" cmp -s "$work/e1.seg" "$work/e2.seg"
+fi
+# psb_evaluate: the metrics tool's contract.
+evaluate=$(dirname "$tool")/psb_evaluate
+if [ -x "$evaluate" ]; then
+  check "evaluate usage" 2 "$evaluate" "$work/cube.off"
+  printf '0\n0\n1\n1\n2\n2\n' >"$work/a.seg"
+  printf '0\n0\n0\n1\n1\n1\n' >"$work/b.seg"
+  check "evaluate" 0 "$evaluate" "$work/cube.off" "$work/a.seg" "$work/b.seg" "$work/a.seg"
+  expect "evaluate fields" grep -q '"rand_error": .*"hamming": .*"hamming_rm": .*"hamming_rf": .*"gce": .*"lce": .*"cut_discrepancy": .*"faces": 6, "parts": 3' "$work/out"
+  check "evaluate identical" 0 "$evaluate" "$work/cube.off" "$work/a.seg" "$work/a.seg"
+  expect "identical scores 0" grep -q '"rand_error": 0, "hamming": 0, .*"cut_discrepancy": 0,' "$work/out"
+  printf '0\n1\n' >"$work/short.seg"
+  check "evaluate wrong count" 1 "$evaluate" "$work/cube.off" "$work/short.seg" "$work/a.seg"
+  expect "evaluate count message" grep -q "2 labels for a mesh of 6 faces" "$work/err"
+  check "evaluate missing file" 1 "$evaluate" "$work/cube.off" "$work/none.seg" "$work/a.seg"
+  printf 'x\n1\n1\n1\n1\n1\n' >"$work/bad.seg"
+  check "evaluate bad label" 1 "$evaluate" "$work/cube.off" "$work/bad.seg" "$work/a.seg"
 fi
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

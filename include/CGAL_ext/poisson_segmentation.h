@@ -112,6 +112,11 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///     \cgalParamType{`CGAL_ext::Peak_face_rule`}
 ///     \cgalParamDefault{`Peak_face_rule::COUNT`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{stump_boundary_ratio}
+///     \cgalParamDescription{with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.5}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{min_part_size}
 ///     \cgalParamDescription{parts with fewer faces than this fraction of their component are merged back}
 ///     \cgalParamType{double}
@@ -189,6 +194,8 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
                                        dp.strategy == Decomposition_strategy::PAPER ? defaults::paper_exit_threshold
                                                                                     : defaults::exit_threshold);
   dp.peak_rule = choose_parameter(get_parameter(np, internal_np::peak_face_rule), Peak_face_rule::COUNT);
+  dp.stump_boundary_ratio =
+      choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
   dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
   const double min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
   const bool refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);

@@ -99,6 +99,7 @@ enum decomposition_log_t { decomposition_log };
 enum signature_map_t { signature_map };
 enum core_face_selection_t { core_face_selection };
 enum peak_face_rule_t { peak_face_rule };
+enum stump_boundary_ratio_t { stump_boundary_ratio };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -170,6 +171,7 @@ CGAL_EXT_NAMED_PARAMETER(decomposition_log)
 CGAL_EXT_NAMED_PARAMETER(signature_map)
 CGAL_EXT_NAMED_PARAMETER(core_face_selection)
 CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
+CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -195,6 +197,9 @@ constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST
 constexpr double paper_exit_threshold = 0.4;
 /// Parts with fewer faces than this fraction of their connected component are merged back.
 constexpr double min_part_size = 0.01;
+/// A branch cut next to an earlier part extends it when their shared boundary is at least this
+/// fraction of the branch's boundary with the main part (`ALL_BRANCHES` only).
+constexpr double stump_boundary_ratio = 0.5;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;

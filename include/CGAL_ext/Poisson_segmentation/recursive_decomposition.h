@@ -161,6 +161,9 @@ struct Decomposition_parameters
   double exit_threshold = 0.3;     ///< a branch is cut when w_diff >= this
   double max_part_fraction = 0.5;  ///< no part may take more of the component's faces
   Peak_face_rule peak_rule = Peak_face_rule::COUNT;
+  /// A branch is a stump of an earlier part when its boundary with that part is at least this
+  /// fraction of its boundary with the rest of the main part.
+  double stump_boundary_ratio = 0.5;
   /// The core face; the default (the number of faces or more) is the paper's Eq. 10.
   std::size_t core_face = std::numeric_limits<std::size_t>::max();
 };
@@ -243,9 +246,21 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       accept = false;
       step.reason = "the part would exceed the largest part fraction";
     }
-    // A far face next to an earlier cut is the stump of that part (its cut fell short), not an
-    // extremity of its own: the branch extends that part (not in the paper's strategy).
-    const int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept ? adjacent_part(d, label, far, 2) : 0;
+    // A far face next to an earlier cut whose branch shares much of its boundary with that part
+    // is the part's stump (its cut fell short), not an extremity of its own: the branch extends
+    // that part (not in the paper's strategy).
+    int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept ? adjacent_part(d, label, far, 2) : 0;
+    if(stump_of > 0) {
+      std::vector<char> in_branch(n, 0);
+      for(std::size_t f : branch) in_branch[f] = 1;
+      double with_part = 0, with_rest = 0;
+      for(std::size_t f : branch)
+        d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+          if(label[g] == stump_of) with_part += e.shared_edge_length;
+          else if(remaining[g] && !in_branch[g]) with_rest += e.shared_edge_length;
+        });
+      if(with_part < p.stump_boundary_ratio * with_rest) stump_of = 0;
+    }
     step.cut = accept;
     step.extends_part = stump_of;
     if(log) log->push_back(step);

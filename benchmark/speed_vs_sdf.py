@@ -1,0 +1,92 @@
+#!/usr/bin/env python3
+"""Whole-process and per-stage times and peak memory of poisson_segment (ours, defaults) and
+CGAL's SDF segmentation (poisson_segment --method sdf, CGAL's defaults) on the same meshes,
+interleaved run by run, medians. Usage:
+
+  benchmark/speed_vs_sdf.py TOOL MESH [MESH ...]      (.gz meshes are unpacked to a temp dir)
+
+Options: --repeat N (default 3; meshes over 100k faces run once), --markdown FILE.
+Prints a Markdown table and the growth exponents (time ~ faces^b, least squares in log-log)."""
+import gzip, json, math, os, shutil, statistics, subprocess, sys, tempfile
+
+
+def run(tool, mesh, method):
+    r = subprocess.run(["/usr/bin/time", "-f", "%M", tool, "--json", "--method", method, mesh],
+                       capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{mesh} ({method}): {r.stderr.strip()}")
+    info = json.loads(r.stdout.strip().splitlines()[-1])
+    info["peak_mb"] = int(r.stderr.strip().splitlines()[-1]) / 1024
+    return info
+
+
+def slope(xs, ys):
+    lx, ly = [math.log(x) for x in xs], [math.log(y) for y in ys]
+    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
+    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+
+
+def main():
+    args = sys.argv[1:]
+    repeat, markdown = 3, None
+    if "--repeat" in args:
+        i = args.index("--repeat"); repeat = int(args[i + 1]); del args[i:i + 2]
+    if "--markdown" in args:
+        i = args.index("--markdown"); markdown = args[i + 1]; del args[i:i + 2]
+    tool, meshes = args[0], args[1:]
+    tmp = tempfile.mkdtemp()
+    rows = []
+    try:
+        for path in meshes:
+            mesh = path
+            if path.endswith(".gz"):
+                mesh = os.path.join(tmp, os.path.basename(path)[:-3])
+                with gzip.open(path, "rb") as src, open(mesh, "wb") as dst:
+                    shutil.copyfileobj(src, dst)
+            runs = {"poisson": [], "sdf": []}
+            first = run(tool, mesh, "poisson")
+            n = repeat if first["faces"] <= 100000 else 1
+            runs["poisson"].append(first)
+            for k in range(n):
+                runs["sdf"].append(run(tool, mesh, "sdf"))
+                if k + 1 < n:
+                    runs["poisson"].append(run(tool, mesh, "poisson"))
+            med = lambda m, key: statistics.median(r["seconds"][key] for r in runs[m])
+            row = {
+                "mesh": os.path.basename(mesh), "faces": first["faces"], "runs": n,
+                "ours": med("poisson", "total"), "sdf": med("sdf", "total"),
+                "read": med("poisson", "read"),
+                "stages": {k: med("poisson", k) for k in ("voxelize", "solve", "signature", "dual_graph", "decomposition", "refinement")},
+                "sdf_values": med("sdf", "sdf_values"), "sdf_segmentation": med("sdf", "sdf_segmentation"),
+                "ours_mb": statistics.median(r["peak_mb"] for r in runs["poisson"]),
+                "sdf_mb": statistics.median(r["peak_mb"] for r in runs["sdf"]),
+                "parts": first["parts"], "sdf_parts": runs["sdf"][0]["parts"],
+            }
+            rows.append(row)
+            print(f"{row['mesh']}: ours {row['ours']:.3f} s, SDF {row['sdf']:.3f} s", file=sys.stderr, flush=True)
+    finally:
+        shutil.rmtree(tmp)
+    out = []
+    out.append("| mesh | faces | ours s (read excluded) | SDF s (read excluded) | SDF / ours | ours: voxelize + solve + signature / dual graph / decomposition / refinement | SDF: values / segmentation | peak MB ours / SDF | parts ours / SDF |")
+    out.append("|---|---:|---:|---:|---:|---|---|---:|---:|")
+    for r in rows:
+        ours, sdf = r["ours"] - r["read"], r["sdf"] - r["read"]
+        st = r["stages"]
+        out.append(f"| {r['mesh']} | {r['faces']} | {ours:.3f} | {sdf:.2f} | {sdf / ours:.0f}x | "
+                   f"{st['voxelize'] + st['solve'] + st['signature']:.3f} / {st['dual_graph']:.3f} / {st['decomposition']:.3f} / {st['refinement']:.3f} | "
+                   f"{r['sdf_values']:.2f} / {r['sdf_segmentation']:.2f} | {r['ours_mb']:.0f} / {r['sdf_mb']:.0f} | {r['parts']} / {r['sdf_parts']} |")
+    if len(rows) >= 2:
+        faces = [r["faces"] for r in rows]
+        out.append("")
+        out.append(f"Growth with the face count (time ~ faces^b): ours b = {slope(faces, [r['ours'] - r['read'] for r in rows]):.2f}, "
+                   f"SDF b = {slope(faces, [r['sdf'] - r['read'] for r in rows]):.2f}; "
+                   f"median SDF/ours {statistics.median((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x, "
+                   f"smallest {min((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x.")
+    text = "\n".join(out) + "\n"
+    print(text)
+    if markdown:
+        open(markdown, "w").write(text)
+
+
+if __name__ == "__main__":
+    main()
