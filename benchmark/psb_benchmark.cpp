@@ -247,7 +247,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
 std::string fmt(double v, int precision = 3)
 {
   if(!std::isfinite(v)) return "-";
-  if(v == 0) v = 0; // no "-0.000"
+  if(std::abs(v) < 5e-7) v = 0; // no "-0.000"
   std::ostringstream s;
   s << std::fixed << std::setprecision(precision) << v;
   return s.str();

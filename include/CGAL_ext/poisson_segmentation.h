@@ -74,8 +74,8 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///   disjoint; components are numbered largest first, the main part first within each, so
 ///   label 0 is the main part of the largest component (see `main_part_labels` in the statistics);
 /// - a part is not decomposed further (parts of parts: the design study measured no gain);
-/// - a cut that would take more than `max_part_fraction` of the component, or the core face,
-///   is refused (the branch is treated as a failed exit test);
+/// - a cut that would take more than `max_part_fraction` of the component is refused (the branch
+///   is treated as a failed exit test); the core face is never cut off (f_p lies between);
 /// - faces with signature 0 (thinner than a voxel) take part like any other: along a path they
 ///   fall in the low class; a component whose signature is 0 everywhere stays one part;
 /// - parts smaller than `min_part_size` (fraction of the component's faces) are merged into the

@@ -129,12 +129,34 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometr
   return d;
 }
 
+namespace internal {
+
+struct Search_radius_reached
+{};
+
+// Ends Dijkstra once the nearest unsettled face lies beyond the radius.
+struct Radius_visitor : boost::default_dijkstra_visitor
+{
+  const std::vector<double>* distance = nullptr;
+  double radius = std::numeric_limits<double>::infinity();
+  template <typename Vertex, typename Graph>
+  void examine_vertex(Vertex v, const Graph&) const
+  {
+    if((*distance)[v] > radius) throw Search_radius_reached();
+  }
+};
+
+} // namespace internal
+
 /// Geodesic distances on the dual graph (sum of centroid-to-centroid lengths) from `sources`,
 /// through the faces with `allowed[f]` only; unreached faces get +infinity. With `predecessor`
 /// the shortest-path tree too (a source is its own predecessor). Dijkstra through Boost.Graph.
+/// With `radius`, the search stops there: distances up to `radius` are exact, beyond it a face
+/// has +infinity or a value above `radius`.
 inline void geodesic_distances(const Dual_graph& d, const std::vector<std::size_t>& sources,
                                const std::vector<char>& allowed, std::vector<double>& distance,
-                               std::vector<std::size_t>* predecessor = nullptr)
+                               std::vector<std::size_t>* predecessor = nullptr,
+                               double radius = std::numeric_limits<double>::infinity())
 {
   using Graph = Dual_graph::Graph;
   using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
@@ -155,11 +177,16 @@ inline void geodesic_distances(const Dual_graph& d, const std::vector<std::size_
     if(allowed[s]) starts.push_back(static_cast<Vertex>(s));
   if(starts.empty()) return;
   const auto index = boost::get(boost::vertex_index, d.graph);
-  boost::dijkstra_shortest_paths(
-      fg, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
-      boost::make_iterator_property_map(distance.begin(), index), boost::get(&Dual_edge::length, d.graph), index,
-      std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0,
-      boost::default_dijkstra_visitor());
+  internal::Radius_visitor visitor;
+  visitor.distance = &distance;
+  visitor.radius = radius;
+  try {
+    boost::dijkstra_shortest_paths(
+        fg, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
+        boost::make_iterator_property_map(distance.begin(), index), boost::get(&Dual_edge::length, d.graph), index,
+        std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0, visitor);
+  } catch(const internal::Search_radius_reached&) {
+  }
 }
 
 /// The faces on the shortest path from the tree's source to `target`, source first.

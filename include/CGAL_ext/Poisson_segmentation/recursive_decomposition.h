@@ -222,15 +222,19 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
 
     // The candidate part: faces closer to f_far than f_p is (the text's rule; Table 1's
     // Geod(f_j, f_p) is a typo). It is connected: shortest paths to f_far stay inside it.
-    geodesic_distances(d, {far}, remaining, from_far);
-    const double radius = from_far[step.peak_face];
+    // Distances from f_far along the path are known: a subpath of a shortest path is shortest,
+    // so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on it, and the search
+    // from f_far can stop at the largest radius needed.
+    const double radius = from_core[far] - from_core[step.peak_face];
+    // A branch given up reaches at least as far as the paper's peak face: with the last-high
+    // rule a spike near the tip would otherwise give up a few faces per pass.
+    const double give_up_radius =
+        (std::max)(radius, from_core[far] - from_core[path[split.peak_index(Peak_face_rule::COUNT)]]);
+    geodesic_distances(d, {far}, remaining, from_far, nullptr, give_up_radius);
     std::vector<std::size_t> branch;
     for(std::size_t f = 0; f < n; ++f)
       if(remaining[f] && from_far[f] < radius) branch.push_back(f);
     step.part_faces = branch.size();
-    // A branch given up reaches at least as far as the paper's peak face: with the last-high
-    // rule a spike near the tip would otherwise give up a few faces per pass.
-    const double give_up_radius = (std::max)(radius, from_far[path[split.peak_index(Peak_face_rule::COUNT)]]);
 
     bool accept = split.w_diff >= p.exit_threshold;
     if(!accept) step.reason = "w_diff below the exit threshold";
@@ -238,10 +242,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       accept = false;
       step.reason = "no split along the path";
     }
-    if(accept && from_far[core] < radius) {
-      accept = false;
-      step.reason = "the part would hold the core face";
-    }
+    // The core is never in the branch: Geod(f_far, f_core) = Geod(f_far, f_p) + Geod(f_p, f_core).
     if(accept && branch.size() > p.max_part_fraction * component_size) {
       accept = false;
       step.reason = "the part would exceed the largest part fraction";
