@@ -115,7 +115,7 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///   \cgalParamNBegin{stump_boundary_ratio}
 ///     \cgalParamDescription{with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{0.5}
+///     \cgalParamDefault{0.25}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{min_part_size}
 ///     \cgalParamDescription{parts with fewer faces than this fraction of their component are merged back}
@@ -183,7 +183,6 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  using CGAL::parameters::is_default_parameter;
   using Label = typename boost::property_traits<FaceLabelMap>::value_type;
 
   const Segmentation_method method =

@@ -6,6 +6,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
 
 #include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
@@ -23,12 +24,12 @@ struct Refinement_parameters
 {
   /// Half-width TH of the search band around a part's boundary, as a multiple of the square
   /// root of the part's area; clamped on each side to half the deepest face of that side.
-  double band = 0.45;
+  double band = defaults::refinement_band;
   /// eta of Eq. 14 for convex edges (concave edges have 1): cuts prefer concave creases.
-  double convex_weight = 0.3;
+  double convex_weight = defaults::refinement_convex_weight;
   /// Multiply each capacity by the shared edge's length relative to the band's mean edge length,
   /// so that the cut's cost is its length too.
-  bool weight_by_edge_length = false;
+  bool weight_by_edge_length = defaults::refinement_edge_length_weighting;
 };
 
 /// What one part's refinement did.

@@ -199,7 +199,7 @@ constexpr double paper_exit_threshold = 0.4;
 constexpr double min_part_size = 0.01;
 /// A branch cut next to an earlier part extends it when their shared boundary is at least this
 /// fraction of the branch's boundary with the main part (`ALL_BRANCHES` only).
-constexpr double stump_boundary_ratio = 0.5;
+constexpr double stump_boundary_ratio = 0.25;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;

@@ -7,6 +7,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/core_face.h>
 #include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <algorithm>
 #include <cmath>
@@ -158,12 +159,12 @@ inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std
 struct Decomposition_parameters
 {
   Decomposition_strategy strategy = Decomposition_strategy::ALL_BRANCHES;
-  double exit_threshold = 0.3;     ///< a branch is cut when w_diff >= this
-  double max_part_fraction = 0.5;  ///< no part may take more of the component's faces
+  double exit_threshold = defaults::exit_threshold;       ///< a branch is cut when w_diff >= this
+  double max_part_fraction = defaults::max_part_fraction; ///< no part may take more of the component's faces
   Peak_face_rule peak_rule = Peak_face_rule::COUNT;
   /// A branch is a stump of an earlier part when its boundary with that part is at least this
   /// fraction of its boundary with the rest of the main part.
-  double stump_boundary_ratio = 0.5;
+  double stump_boundary_ratio = defaults::stump_boundary_ratio;
   /// The core face; the default (the number of faces or more) is the paper's Eq. 10.
   std::size_t core_face = std::numeric_limits<std::size_t>::max();
 };
@@ -222,15 +223,17 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
 
     // The candidate part: faces closer to f_far than f_p is (the text's rule; Table 1's
     // Geod(f_j, f_p) is a typo). It is connected: shortest paths to f_far stay inside it.
-    // Distances from f_far along the path are known: a subpath of a shortest path is shortest,
-    // so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on it, and the search
-    // from f_far can stop at the largest radius needed.
-    const double radius = from_core[far] - from_core[step.peak_face];
+    // The search from f_far can stop past the largest radius needed: a subpath of a shortest
+    // path is shortest, so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on the
+    // path, up to rounding (hence the slack). The radii themselves are read off this search, so
+    // the result is that of a full search, whatever the order of equal-length paths.
+    const std::size_t count_peak = path[split.peak_index(Peak_face_rule::COUNT)];
+    const double reach = from_core[far] - (std::min)(from_core[step.peak_face], from_core[count_peak]);
+    geodesic_distances(d, {far}, remaining, from_far, nullptr, reach * (1 + 1e-6) + 1e-12 * from_core[far]);
+    const double radius = from_far[step.peak_face];
     // A branch given up reaches at least as far as the paper's peak face: with the last-high
     // rule a spike near the tip would otherwise give up a few faces per pass.
-    const double give_up_radius =
-        (std::max)(radius, from_core[far] - from_core[path[split.peak_index(Peak_face_rule::COUNT)]]);
-    geodesic_distances(d, {far}, remaining, from_far, nullptr, give_up_radius);
+    const double give_up_radius = (std::max)(radius, from_far[count_peak]);
     std::vector<std::size_t> branch;
     for(std::size_t f = 0; f < n; ++f)
       if(remaining[f] && from_far[f] < radius) branch.push_back(f);
