@@ -103,21 +103,6 @@ struct Score
   std::string error;
 };
 
-std::vector<std::size_t> read_seg(const std::string& path, std::size_t faces)
-{
-  std::ifstream in(path);
-  if(!in) throw std::runtime_error(path + ": cannot read");
-  std::vector<std::size_t> labels;
-  long long v;
-  while(in >> v) {
-    if(v < 0) throw std::runtime_error(path + ": negative label");
-    labels.push_back(static_cast<std::size_t>(v));
-  }
-  if(labels.size() != faces)
-    throw std::runtime_error(path + ": " + std::to_string(labels.size()) + " labels for " + std::to_string(faces) + " faces");
-  return labels;
-}
-
 // Mean of the scores of `labels` against each reference (cut discrepancy over the defined ones).
 Score score_against(const tools::Mesh& mesh, const std::vector<double>& area, const std::vector<std::size_t>& labels,
                     const std::vector<std::vector<std::size_t>>& references)
@@ -377,7 +362,7 @@ int main(int argc, char** argv)
             throw std::runtime_error(m.mesh + ": not a triangle mesh");
           const std::vector<double> area = CGAL_ext::face_areas(in.mesh);
           std::vector<std::vector<std::size_t>> humans;
-          for(const auto& h : m.human) humans.push_back(read_seg(h, in.polygons.size()));
+          for(const auto& h : m.human) humans.push_back(tools::read_segmentation(h, in.polygons.size()));
           // Areas by input face for the Hamming distance.
           std::vector<double> input_area(in.polygons.size(), 0.0);
           for(std::size_t t = 0; t < area.size(); ++t) input_area[in.input_face[t]] += area[t];

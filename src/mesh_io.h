@@ -118,6 +118,32 @@ inline void write_coloured_ply(const std::string& path, const Input_mesh& in,
   });
 }
 
+/// Reads a segmentation in the benchmark's .seg format: one 0-based label per line, `faces` of
+/// them; throws std::runtime_error with the reason otherwise.
+inline std::vector<std::size_t> read_segmentation(const std::string& path, std::size_t faces)
+{
+  std::ifstream in(path);
+  if(!in) throw std::runtime_error(path + ": cannot read");
+  std::vector<std::size_t> labels;
+  std::string token;
+  while(in >> token) {
+    std::size_t used = 0;
+    long long v = -1;
+    try {
+      v = std::stoll(token, &used);
+    } catch(...) {
+      used = 0;
+    }
+    if(used != token.size() || v < 0)
+      throw std::runtime_error(path + ": line " + std::to_string(labels.size() + 1) + " is not a label ('" + token + "')");
+    labels.push_back(static_cast<std::size_t>(v));
+  }
+  if(labels.size() != faces)
+    throw std::runtime_error(path + ": " + std::to_string(labels.size()) + " labels for a mesh of " + std::to_string(faces) +
+                             " faces");
+  return labels;
+}
+
 } // namespace tools
 
 #endif // CGAL_EXT_SRC_MESH_IO_H

@@ -24,30 +24,6 @@ const char* const usage_text =
     "parts (of PRED) and references. A .seg file has one 0-based label per line, one line per face\n"
     "of MESH in file order. Exit status: 0 success, 1 unreadable or mismatched input, 2 usage error.\n";
 
-std::vector<std::size_t> read_seg(const std::string& path, std::size_t faces)
-{
-  std::ifstream in(path);
-  if(!in) throw std::runtime_error(path + ": cannot read");
-  std::vector<std::size_t> labels;
-  std::string token;
-  while(in >> token) {
-    std::size_t used = 0;
-    long long v = -1;
-    try {
-      v = std::stoll(token, &used);
-    } catch(...) {
-      used = 0;
-    }
-    if(used != token.size() || v < 0)
-      throw std::runtime_error(path + ": line " + std::to_string(labels.size() + 1) + " is not a label ('" + token + "')");
-    labels.push_back(static_cast<std::size_t>(v));
-  }
-  if(labels.size() != faces)
-    throw std::runtime_error(path + ": " + std::to_string(labels.size()) + " labels for a mesh of " + std::to_string(faces) +
-                             " faces");
-  return labels;
-}
-
 std::string number(double v)
 {
   if(!std::isfinite(v)) return "null";
@@ -72,7 +48,7 @@ int main(int argc, char** argv)
   try {
     const tools::Input_mesh in = tools::read_input_mesh(argv[1]);
     const std::size_t faces = in.polygons.size();
-    const std::vector<std::size_t> prediction = read_seg(argv[2], faces);
+    const std::vector<std::size_t> prediction = tools::read_segmentation(argv[2], faces);
     // Areas by input face; the cut discrepancy runs on the triangulated mesh.
     const std::vector<double> triangle_area = CGAL_ext::face_areas(in.mesh);
     std::vector<double> area(faces, 0.0);
@@ -89,7 +65,7 @@ int main(int argc, char** argv)
     int cd_count = 0;
     const int references = argc - 3;
     for(int i = 3; i < argc; ++i) {
-      const std::vector<std::size_t> reference = read_seg(argv[i], faces);
+      const std::vector<std::size_t> reference = tools::read_segmentation(argv[i], faces);
       CGAL_ext::Segmentation_scores s;
       s.rand_error = CGAL_ext::rand_index_error(prediction, reference);
       s.hamming = CGAL_ext::hamming_distance(prediction, reference, area, s.hamming_rm, s.hamming_rf);
