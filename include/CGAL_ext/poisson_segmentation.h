@@ -252,14 +252,13 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
     if(method == Segmentation_method::GORELICK)
       gorelick_decomposition(dual, r.face_signature, mask, gorelick_fraction, local);
     else {
-      const std::size_t before = log ? log->size() : 0;
       std::vector<Decomposition_step> component_log;
       dp.core_face = core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
                          ? deepest_voxel_core_face(dual, r.geometry, r.grid, r.solution.potential, ring, r.face_signature, mask)
                          : max_signature_face(r.face_signature, mask);
       recursive_decomposition(dual, r.face_signature, mask, dp, local, &component_log);
       stats.decomposition_steps += component_log.size();
-      if(log) log->insert(log->begin() + static_cast<std::ptrdiff_t>(before), component_log.begin(), component_log.end());
+      if(log) log->insert(log->end(), component_log.begin(), component_log.end());
     }
     std::size_t k = merge_small_parts(dual, local, min_faces);
     stats.seconds_decomposition += internal::seconds_since(start);

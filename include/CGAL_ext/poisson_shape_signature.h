@@ -64,11 +64,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   auto start = std::chrono::steady_clock::now();
   r.geometry = read_mesh_geometry(tm, np);
   r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, resolution, max_voxels);
-  switch(method) {
-  case Voxelizer::AABB_RAY_PARITY: voxelize_by_ray_parity(r.geometry, r.geometry.triangles(), r.grid); break;
-  case Voxelizer::Z_BUFFER: voxelize_by_z_buffer(r.geometry, r.geometry.triangles(), r.grid); break;
-  case Voxelizer::SIDE_OF_TRIANGLE_MESH: voxelize_by_side_of_triangle_mesh(tm, r.grid, np); break;
-  }
+  voxelize_with(method, tm, r.geometry, r.grid, np);
   r.statistics.seconds_voxelize = seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);

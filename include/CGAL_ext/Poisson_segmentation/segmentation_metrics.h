@@ -133,11 +133,10 @@ inline void consistency_errors(const std::vector<std::size_t>& a, const std::vec
   lce = n > 0 ? sl / n : 0;
 }
 
-/// Face areas by face index, for `hamming_distance`.
-template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
-std::vector<double> face_areas(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+namespace internal {
+
+inline std::vector<double> face_areas(const Mesh_geometry& g)
 {
-  const internal::Mesh_geometry g = internal::read_mesh_geometry(tm, np);
   std::vector<double> area(g.faces.size(), 0);
   for(std::size_t f = 0; f < g.faces.size(); ++f) {
     const auto& ids = g.faces[f];
@@ -151,6 +150,15 @@ std::vector<double> face_areas(const TriangleMesh& tm, const NamedParameters& np
     }
   }
   return area;
+}
+
+} // namespace internal
+
+/// Face areas by face index, for `hamming_distance`.
+template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+std::vector<double> face_areas(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
+{
+  return internal::face_areas(internal::read_mesh_geometry(tm, np));
 }
 
 /// Cut Discrepancy: the mean, over the vertices on the cuts of each segmentation, of their
@@ -227,7 +235,7 @@ double cut_discrepancy(const TriangleMesh& tm, const std::vector<std::size_t>& a
   double total_area = 0;
   std::array<double, 3> centre = {{0, 0, 0}};
   std::vector<std::array<double, 3>> centroid(g.faces.size());
-  const std::vector<double> area = face_areas(tm, np);
+  const std::vector<double> area = internal::face_areas(g);
   for(std::size_t f = 0; f < g.faces.size(); ++f) {
     const auto& ids = g.faces[f];
     if(ids.empty()) continue;

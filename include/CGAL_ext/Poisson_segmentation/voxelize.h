@@ -243,12 +243,12 @@ inline void voxelize_by_z_buffer(const internal::Mesh_geometry& geometry,
       }
 }
 
-/// The oracle: `CGAL::Side_of_triangle_mesh` queried at every voxel centre inside the mesh's
-/// bounding box. Honours the named parameters `vertex_point_map` and `geom_traits`.
-/// Throws `Invalid_input_error` when `tm` is not a triangle mesh.
-template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
-void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
-                                       const NamedParameters& np = CGAL::parameters::default_values())
+namespace internal {
+
+// The oracle's loop, with the mesh's geometry already read (for its bounding box).
+template <typename TriangleMesh, typename NamedParameters>
+void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, const Mesh_geometry& geometry, Voxel_grid& grid,
+                                       const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
@@ -259,7 +259,6 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
   const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
   const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                    get_const_property_map(CGAL::vertex_point, tm));
-  const internal::Mesh_geometry geometry = internal::read_mesh_geometry(tm, np);
   CGAL::Side_of_triangle_mesh<TriangleMesh, GT, VPM> side(tm, vpm, gt);
   std::fill(grid.inside_flags().begin(), grid.inside_flags().end(), 0);
   for(int k = 0; k < grid.size(2); ++k)
@@ -272,6 +271,36 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
         if(side(typename GT::Point_3(x, y, z)) == CGAL::ON_BOUNDED_SIDE)
           grid.set_inside(grid.index(i, j, k), true);
       }
+}
+
+// Marks the inside voxels of `grid` with the chosen method.
+template <typename TriangleMesh, typename NamedParameters>
+void voxelize_with(Voxelizer method, const TriangleMesh& tm, const Mesh_geometry& geometry, Voxel_grid& grid,
+                   const NamedParameters& np)
+{
+  switch(method) {
+  case Voxelizer::AABB_RAY_PARITY:
+    voxelize_by_ray_parity(geometry, geometry.triangles(), grid);
+    break;
+  case Voxelizer::Z_BUFFER:
+    voxelize_by_z_buffer(geometry, geometry.triangles(), grid);
+    break;
+  case Voxelizer::SIDE_OF_TRIANGLE_MESH:
+    voxelize_by_side_of_triangle_mesh(tm, geometry, grid, np);
+    break;
+  }
+}
+
+} // namespace internal
+
+/// The oracle: `CGAL::Side_of_triangle_mesh` queried at every voxel centre inside the mesh's
+/// bounding box. Honours the named parameters `vertex_point_map` and `geom_traits`.
+/// Throws `Invalid_input_error` when `tm` is not a triangle mesh.
+template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
+void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
+                                       const NamedParameters& np = CGAL::parameters::default_values())
+{
+  internal::voxelize_by_side_of_triangle_mesh(tm, internal::read_mesh_geometry(tm, np), grid, np);
 }
 
 /// Stage 1: the voxel grid of `tm` with its inside voxels marked.
@@ -309,17 +338,7 @@ Voxel_grid voxelize(const TriangleMesh& tm, const NamedParameters& np = CGAL::pa
 
   const internal::Mesh_geometry geometry = internal::read_mesh_geometry(tm, np);
   Voxel_grid grid(geometry.lo, geometry.hi, resolution, max_voxels);
-  switch(method) {
-  case Voxelizer::AABB_RAY_PARITY:
-    voxelize_by_ray_parity(geometry, geometry.triangles(), grid);
-    break;
-  case Voxelizer::Z_BUFFER:
-    voxelize_by_z_buffer(geometry, geometry.triangles(), grid);
-    break;
-  case Voxelizer::SIDE_OF_TRIANGLE_MESH:
-    voxelize_by_side_of_triangle_mesh(tm, grid, np);
-    break;
-  }
+  internal::voxelize_with(method, tm, geometry, grid, np);
   return grid;
 }
 
