@@ -10,7 +10,13 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
+#include <cerrno>
+#include <cstring>
+#include <iostream>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,24 +24,139 @@
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tools {
+
+/// Sends std::cerr nowhere while it lives.
+class Silenced_cerr
+{
+public:
+  Silenced_cerr() : m_saved(std::cerr.rdbuf(nullptr)) {}
+  ~Silenced_cerr() { std::cerr.rdbuf(m_saved); }
+  Silenced_cerr(const Silenced_cerr&) = delete;
+  Silenced_cerr& operator=(const Silenced_cerr&) = delete;
+
+private:
+  std::streambuf* m_saved;
+};
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
 
 /// A mesh as read from a file, triangulated: triangle t of `mesh` comes from input face
-/// `input_face[t]`, so per-face outputs can be written in the input file's face order.
+/// `input_face[t]`, so per-face outputs can be written in the input file's face order. An input
+/// face that gave no triangle (degenerate, or a duplicate of an earlier face) takes the outputs
+/// of triangle `stand_in[f]`.
 struct Input_mesh
 {
   std::vector<Point> points;
   std::vector<std::vector<std::size_t>> polygons; // as in the file
   Mesh mesh;
   std::vector<std::size_t> input_face;
+  std::vector<std::size_t> stand_in; // per input face; meaningful where it gave no triangle
+  // What reading repaired, for the tool's report.
+  std::size_t merged_points = 0;     // vertices at the coordinates of an earlier one, merged
+  std::size_t polygons_split = 0;    // faces of more than 3 vertices, triangulated
+  std::size_t degenerate_faces = 0;  // faces of fewer than 3 distinct vertices, dropped
+  std::size_t duplicate_faces = 0;   // faces on the vertices of an earlier face, dropped
   bool reoriented = false; // the soup needed orient_polygon_soup (non-manifold or inconsistent)
+  std::size_t points_split = 0; // vertices duplicated by it at non-manifold vertices and edges
 };
+
+/// The triangles of a polygon soup, in order, with what reading them repaired: vertices with
+/// equal coordinates merged, polygons fanned into triangles, repeated vertices removed, faces
+/// with fewer than 3 distinct vertices and repeats of an earlier face dropped. Throws
+/// std::runtime_error for an empty soup, non-finite coordinates or out-of-range indices.
+inline std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const std::string& name)
+{
+  if(in.polygons.empty()) throw std::runtime_error(name + ": the mesh has no faces");
+  for(const Point& p : in.points)
+    if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
+      throw std::runtime_error(name + ": a vertex has a non-finite coordinate");
+  // The first vertex at each position stands for all of them.
+  std::vector<std::size_t> order(in.points.size()), representative(in.points.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return in.points[a] < in.points[b]; });
+  for(std::size_t i = 0; i < order.size(); ++i) {
+    const bool same = i > 0 && in.points[order[i]] == in.points[order[i - 1]];
+    representative[order[i]] = same ? representative[order[i - 1]] : order[i];
+    if(same) ++in.merged_points;
+  }
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::map<std::array<std::size_t, 3>, std::size_t> seen; // sorted vertices -> triangle
+  in.input_face.clear();
+  in.stand_in.assign(in.polygons.size(), 0);
+  std::vector<std::size_t> face_of_dropped;
+  for(std::size_t f = 0; f < in.polygons.size(); ++f) {
+    const auto& poly = in.polygons[f];
+    if(poly.empty()) throw std::runtime_error(name + ": face " + std::to_string(f) + " has no vertices");
+    std::vector<std::size_t> ring;
+    for(std::size_t v : poly) {
+      if(v >= in.points.size())
+        throw std::runtime_error(name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
+                                 " of " + std::to_string(in.points.size()));
+      const std::size_t r = representative[v];
+      if(ring.empty() || ring.back() != r) ring.push_back(r);
+    }
+    while(ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
+    std::vector<std::size_t> distinct = ring;
+    std::sort(distinct.begin(), distinct.end());
+    if(std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) {
+      ++in.degenerate_faces;
+      face_of_dropped.push_back(f);
+      continue;
+    }
+    if(ring.size() > 3) ++in.polygons_split;
+    bool kept = false;
+    for(std::size_t i = 1; i + 1 < ring.size(); ++i) {
+      const std::array<std::size_t, 3> t = {{ring[0], ring[i], ring[i + 1]}};
+      std::array<std::size_t, 3> key = t;
+      std::sort(key.begin(), key.end());
+      if(key[0] == key[1] || key[1] == key[2]) continue; // a fan triangle on a repeated vertex
+      const auto found = seen.find(key);
+      if(found != seen.end()) {
+        in.stand_in[f] = found->second;
+        continue;
+      }
+      seen.emplace(key, triangles.size());
+      triangles.push_back(t);
+      in.input_face.push_back(f);
+      kept = true;
+    }
+    if(!kept) ++in.duplicate_faces;
+  }
+  if(triangles.empty()) throw std::runtime_error(name + ": no face has three distinct vertices");
+  // A dropped face takes the outputs of a triangle on one of its vertices.
+  std::vector<std::size_t> triangle_at(in.points.size(), triangles.size());
+  for(std::size_t t = triangles.size(); t-- > 0;)
+    for(std::size_t v : triangles[t]) triangle_at[v] = t;
+  for(std::size_t f : face_of_dropped)
+    for(std::size_t v : in.polygons[f])
+      if(triangle_at[representative[v]] < triangles.size()) {
+        in.stand_in[f] = triangle_at[representative[v]];
+        break;
+      }
+  return triangles;
+}
+
+/// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
+inline void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
+{
+  std::vector<Point> points = in.points;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if(!PMP::is_polygon_soup_a_polygon_mesh(triangles)) {
+    // Keeps the triangles and their order; duplicates vertices where the soup is not manifold.
+    PMP::orient_polygon_soup(points, triangles);
+    in.reoriented = true;
+    in.points_split = points.size() - in.points.size();
+  }
+  PMP::polygon_soup_to_polygon_mesh(points, triangles, in.mesh);
+  if(in.mesh.number_of_faces() != triangles.size())
+    throw std::runtime_error(name + ": the faces do not form a valid surface");
+}
 
 /// Reads OFF, OBJ, PLY or STL (by extension) through CGAL's IO; throws std::runtime_error with a
 /// one-line reason on a missing, unreadable, empty or invalid file.
@@ -45,66 +166,85 @@ inline Input_mesh read_input_mesh(const std::string& path)
   std::error_code ec;
   if(!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file");
   if(!fs::is_regular_file(path, ec)) throw std::runtime_error(path + ": not a regular file");
+  std::string extension = fs::path(path).extension().string();
+  for(char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if(extension != ".off" && extension != ".obj" && extension != ".ply" && extension != ".stl")
+    throw std::runtime_error(path + ": unknown extension '" + extension + "' (OFF, OBJ, PLY or STL)");
+  if(std::ifstream probe{path}; !probe || probe.peek() == std::ifstream::traits_type::eof())
+    throw std::runtime_error(path + (probe ? ": the file is empty" : ": cannot open it"));
   Input_mesh in;
-  if(!CGAL::IO::read_polygon_soup(path, in.points, in.polygons))
-    throw std::runtime_error(path + ": cannot read it as a mesh (OFF, OBJ, PLY or STL by extension)");
-  if(in.polygons.empty()) throw std::runtime_error(path + ": the mesh has no faces");
-  for(const Point& p : in.points)
-    if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
-      throw std::runtime_error(path + ": a vertex has a non-finite coordinate");
-  std::vector<std::vector<std::size_t>> triangles;
-  for(std::size_t f = 0; f < in.polygons.size(); ++f) {
-    const auto& poly = in.polygons[f];
-    if(poly.size() < 3) throw std::runtime_error(path + ": face " + std::to_string(f) + " has fewer than 3 vertices");
-    for(std::size_t v : poly)
-      if(v >= in.points.size())
-        throw std::runtime_error(path + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
-                                 " of " + std::to_string(in.points.size()));
-    for(std::size_t i = 1; i + 1 < poly.size(); ++i) {
-      triangles.push_back({poly[0], poly[i], poly[i + 1]});
-      in.input_face.push_back(f);
-    }
+  bool read = false;
+  {
+    // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
+    Silenced_cerr quiet;
+    read = CGAL::IO::read_polygon_soup(path, in.points, in.polygons, CGAL::parameters::verbose(false));
   }
-  std::vector<Point> points = in.points;
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  if(!PMP::is_polygon_soup_a_polygon_mesh(triangles)) {
-    // Keeps the triangles and their order; duplicates vertices where the soup is not manifold.
-    PMP::orient_polygon_soup(points, triangles);
-    in.reoriented = true;
-  }
-  PMP::polygon_soup_to_polygon_mesh(points, triangles, in.mesh);
-  if(in.mesh.number_of_faces() != triangles.size())
-    throw std::runtime_error(path + ": the faces do not form a valid surface");
+  if(!read) throw std::runtime_error(path + ": cannot read it as " + extension.substr(1) + " (truncated or not a mesh)");
+  std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
+  build_mesh(in, triangles, path);
   return in;
 }
 
-/// Writes a file through `write` into a temporary name beside `path`, then renames it, so that a
-/// failure leaves no partial output; throws std::runtime_error with the reason.
-inline void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write)
+/// Output files written as one transaction: each is written to a temporary name beside its
+/// path by `stage()`, and `commit()` renames them all once every one is complete. Until then
+/// nothing exists under the final names, and a failure (or an exception that destroys the
+/// object) removes the temporary files: no partial output is ever left behind.
+class Output_files
 {
-  const std::string tmp = path + ".tmp~";
+public:
+  Output_files() = default;
+  Output_files(const Output_files&) = delete;
+  Output_files& operator=(const Output_files&) = delete;
+  ~Output_files()
   {
+    for(const auto& f : m_staged) std::remove(f.second.c_str());
+  }
+
+  /// Writes `path`'s content through `write` into its temporary file; throws
+  /// std::runtime_error with the reason when it cannot.
+  void stage(const std::string& path, const std::function<void(std::ostream&)>& write)
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if(fs::is_directory(path, ec)) throw std::runtime_error(path + ": is a directory");
+    const std::string tmp = path + ".tmp~";
+    m_staged.emplace_back(path, tmp);
     std::ofstream out(tmp, std::ios::binary);
-    if(!out) throw std::runtime_error(path + ": cannot write here");
+    if(!out) throw std::runtime_error(path + ": cannot write here (" + std::strerror(errno) + ")");
     write(out);
     out.flush();
-    if(!out) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw std::runtime_error(path + ": writing failed");
-    }
+    if(!out) throw std::runtime_error(path + ": writing failed (" + std::strerror(errno) + ")");
   }
-  if(std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot write here");
+
+  /// Renames every staged file to its path.
+  void commit()
+  {
+    for(std::size_t i = 0; i < m_staged.size(); ++i)
+      if(std::rename(m_staged[i].second.c_str(), m_staged[i].first.c_str()) != 0) {
+        const std::string reason = std::strerror(errno);
+        for(std::size_t j = 0; j < i; ++j) std::remove(m_staged[j].first.c_str());
+        throw std::runtime_error(m_staged[i].first + ": cannot write here (" + reason + ")");
+      }
+    m_staged.clear();
   }
+
+private:
+  std::vector<std::pair<std::string, std::string>> m_staged; // path, temporary name
+};
+
+/// Writes one file through `write` atomically (see `Output_files`).
+inline void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write)
+{
+  Output_files files;
+  files.stage(path, write);
+  files.commit();
 }
 
-/// An ASCII PLY of the input polygons with one colour per face.
-inline void write_coloured_ply(const std::string& path, const Input_mesh& in,
+/// An ASCII PLY of the input polygons with one colour per face, staged in `files`.
+inline void write_coloured_ply(Output_files& files, const std::string& path, const Input_mesh& in,
                                const std::vector<std::array<unsigned char, 3>>& colour)
 {
-  write_file_atomically(path, [&](std::ostream& out) {
+  files.stage(path, [&](std::ostream& out) {
     out << "ply\nformat ascii 1.0\nelement vertex " << in.points.size()
         << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << in.polygons.size()
         << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\nend_header\n";

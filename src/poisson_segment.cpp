@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/generated_shapes.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>
@@ -47,7 +48,13 @@ const char* const usage_text =
     "  --signature FILE      write one signature value per line, in the input's face order\n"
     "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only)\n"
     "  --signature-only      compute the signature only, no segmentation\n"
-    "  --json                print one JSON object with counts and stage times on stdout\n"
+    "\n"
+  "input:\n"
+  "  --refuse-open         refuse an open mesh (by default each hole is closed by a fan of\n"
+  "                        triangles from its centre, for the inside test only)\n"
+  "  --memory-limit GB     refuse a grid whose solve would need more (default 3/4 of the RAM)\n"
+  "  --check               also count self-intersecting face pairs (PMP::self_intersections)\n"
+  "  --json                print one JSON object with counts and stage times on stdout\n"
     "  --help                print this help\n"
     "\n"
     "exit status: 0 success, 1 unreadable or invalid mesh or output, 2 usage error\n";
@@ -77,6 +84,9 @@ struct Options
   double min_part_size = CGAL_ext::defaults::min_part_size;
   double band = CGAL_ext::defaults::refinement_band;
   bool refine = true;
+  bool refuse_open = false;
+  double memory_limit = CGAL_ext::internal::default_memory_limit();
+  bool check = false;
 };
 
 int parse_int(const std::string& flag, const std::string& value, int lo, int hi)
@@ -166,6 +176,12 @@ Options parse(int argc, char** argv)
       o.band = parse_double(a, value(), 0, 1e6);
     } else if(a == "--no-refine") {
       o.refine = false;
+    } else if(a == "--refuse-open") {
+      o.refuse_open = true;
+    } else if(a == "--memory-limit") {
+      o.memory_limit = parse_double(a, value(), 0, 1e9) * 1e9;
+    } else if(a == "--check") {
+      o.check = true;
     } else if(!a.empty() && a[0] == '-') {
       throw Usage_error("unknown option " + a);
     } else if(o.mesh.empty()) {
@@ -202,6 +218,7 @@ tools::Input_mesh generated_mesh()
   soup.to_mesh(in.mesh);
   in.input_face.resize(soup.triangles.size());
   for(std::size_t t = 0; t < in.input_face.size(); ++t) in.input_face[t] = t;
+  in.stand_in.assign(soup.triangles.size(), 0);
   return in;
 }
 
@@ -215,7 +232,7 @@ std::vector<double> per_input_face_mean(const tools::Input_mesh& in, const std::
     ++count[in.input_face[t]];
   }
   for(std::size_t f = 0; f < sum.size(); ++f)
-    if(count[f] > 0) sum[f] /= count[f];
+    sum[f] = count[f] > 0 ? sum[f] / count[f] : value[in.stand_in[f]];
   return sum;
 }
 
@@ -227,7 +244,10 @@ std::vector<std::size_t> per_input_face_label(const tools::Input_mesh& in, const
   for(std::size_t t = 0; t < label.size(); ++t) of_face[in.input_face[t]].push_back(label[t]);
   for(std::size_t f = 0; f < of_face.size(); ++f) {
     auto& l = of_face[f];
-    if(l.empty()) continue;
+    if(l.empty()) {
+      result[f] = label[in.stand_in[f]];
+      continue;
+    }
     std::sort(l.begin(), l.end());
     std::size_t best = l[0], best_count = 0;
     for(std::size_t i = 0; i < l.size();) {
@@ -253,7 +273,8 @@ int run(const Options& o)
   using Face = tools::Mesh::Face_index;
   namespace P = CGAL_ext::parameters;
   const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
-                            P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring);
+                            P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
+                            P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit);
 
   CGAL_ext::Poisson_segmentation_statistics stats;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
@@ -300,13 +321,14 @@ int run(const Options& o)
   const double max_signature = signature.empty() ? 0.0 : *std::max_element(signature.begin(), signature.end());
 
   const auto write_start = clock::now();
+  tools::Output_files files;
   if(!o.signature_file.empty())
-    tools::write_file_atomically(o.signature_file, [&](std::ostream& out) {
+    files.stage(o.signature_file, [&](std::ostream& out) {
       out.precision(10);
       for(double w : signature) out << w << '\n';
     });
   if(!o.seg_file.empty() && !o.signature_only)
-    tools::write_file_atomically(o.seg_file, [&](std::ostream& out) {
+    files.stage(o.seg_file, [&](std::ostream& out) {
       for(std::size_t l : label) out << l << '\n';
     });
   if(!o.ply_file.empty()) {
@@ -314,11 +336,32 @@ int run(const Options& o)
     for(std::size_t f = 0; f < signature.size(); ++f)
       colour[f] = o.signature_only ? CGAL_ext::heat_colour(max_signature > 0 ? signature[f] / max_signature : 0)
                                    : CGAL_ext::label_colour(label[f]);
-    tools::write_coloured_ply(o.ply_file, in, colour);
+    tools::write_coloured_ply(files, o.ply_file, in, colour);
   }
+  files.commit();
   const double seconds_write = CGAL_ext::internal::seconds_since(write_start);
   const double total = CGAL_ext::internal::seconds_since(start);
   const auto& sig = stats.signature;
+  std::size_t self_intersections = 0;
+  if(o.check) {
+    std::vector<std::pair<Face, Face>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(in.mesh, std::back_inserter(pairs));
+    self_intersections = pairs.size();
+  }
+  // What was repaired or is doubtful, one line each on stderr.
+  const std::string name = o.mesh.empty() ? std::string("generated shape") : o.mesh;
+  auto note = [&](std::size_t count, const std::string& what) {
+    if(count > 0) std::cerr << "poisson_segment: note: " << name << ": " << count << ' ' << what << '\n';
+  };
+  note(in.merged_points, "vertices at the position of another merged");
+  note(in.degenerate_faces, "faces with fewer than 3 distinct vertices dropped (labelled as a neighbour)");
+  note(in.duplicate_faces, "duplicate faces dropped (labelled as their twin)");
+  note(in.points_split, "vertices split where the surface is not manifold");
+  note(sig.holes_closed, "holes closed for the inside test");
+  note(self_intersections, "pairs of faces intersect (their overlap counts as inside)");
+  if(sig.zero_signature_faces * 100 > in.mesh.number_of_faces())
+    std::cerr << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of "
+              << in.mesh.number_of_faces() << " faces are thinner than a voxel (signature 0); raise --resolution\n";
 
   if(o.json) {
     std::ostringstream j;
@@ -335,7 +378,15 @@ int run(const Options& o)
       << ", \"voxelizer\": " << json_string(o.voxelizer_name) << ", \"solver\": " << json_string(o.solver_name)
       << ", \"solver_iterations\": " << sig.solver_iterations
       << ", \"solver_relative_residual\": " << sig.solver_relative_residual << ", \"ring\": " << o.ring
-      << ", \"max_signature\": " << max_signature << ", \"seconds\": {\"total\": " << total
+      << ", \"max_signature\": " << max_signature << ", \"zero_signature_faces\": " << sig.zero_signature_faces
+      << ", \"holes_closed\": " << sig.holes_closed << ", \"border_edges\": " << sig.border_edges
+      << ", \"estimated_memory_bytes\": " << static_cast<long long>(sig.estimated_bytes) << ", \"repairs\": {\"merged_points\": "
+      << in.merged_points << ", \"polygons_triangulated\": " << in.polygons_split
+      << ", \"degenerate_faces\": " << in.degenerate_faces << ", \"duplicate_faces\": " << in.duplicate_faces
+      << ", \"non_manifold_points_split\": " << in.points_split << ", \"reoriented\": " << (in.reoriented ? "true" : "false")
+      << "}";
+    if(o.check) j << ", \"self_intersections\": " << self_intersections;
+    j << ", \"seconds\": {\"total\": " << total
       << ", \"read\": " << seconds_read << ", \"voxelize\": " << sig.seconds_voxelize
       << ", \"solve\": " << sig.seconds_solve << ", \"signature\": " << sig.seconds_signature
       << ", \"dual_graph\": " << stats.seconds_dual_graph << ", \"decomposition\": " << stats.seconds_decomposition

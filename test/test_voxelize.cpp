@@ -5,6 +5,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
 
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
@@ -69,15 +70,24 @@ TEST(Voxel_grid, ResolutionAlongLongestSideAndMargin)
   EXPECT_THROW(CGAL_ext::Voxel_grid({{0, 0, 0}}, {{1, 1, 1}}, 2000, 1e8), CGAL_ext::Invalid_input_error);
 }
 
+// On a closed mesh the winding number is odd exactly where parity is: the two agree unless the
+// surface passes through itself, and there the winding number's inside is a superset.
 TEST(Voxelize, RayParityEqualsOracleOnRealMeshes)
 {
   for(const char* name : {"elephant.off", "hand.off", "dino.off", "camel.off", "cactus.off", "bull.off", "cow.off", "anchor.off"}) {
     Mesh m;
     REQUIRE_SAMPLE_MESH(name, m);
+    const bool self_intersecting = CGAL::Polygon_mesh_processing::does_self_intersect(m);
+    // camel, bull and cow pass through themselves (PMP::self_intersections: 20, 3 and 101 pairs).
+    EXPECT_EQ(self_intersecting, std::string(name) == "camel.off" || std::string(name) == "bull.off" ||
+                                     std::string(name) == "cow.off")
+        << name;
     for(int resolution : {48, 64, 101}) {
       const auto ray = voxelize(m, Voxelizer::AABB_RAY_PARITY, resolution);
       const auto oracle = voxelize(m, Voxelizer::SIDE_OF_TRIANGLE_MESH, resolution);
       EXPECT_GT(oracle.number_of_inside_voxels(), 100u) << name;
+      EXPECT_EQ(missing_from(oracle, ray), 0u) << name << " at " << resolution;
+      if(self_intersecting) continue;
       std::size_t on_surface = 0;
       EXPECT_EQ(mismatches_off_surface(m, ray, oracle, on_surface), 0u) << name << " at " << resolution;
       // Only the CAD-like anchor has faces in grid planes.

@@ -7,6 +7,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/face_signature.h>
+#include <CGAL_ext/Poisson_segmentation/internal/memory_estimate.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_triangles.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
@@ -56,6 +57,8 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   const double tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
   const int ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
   const double max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
+  const bool close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
+  const double memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), default_memory_limit());
   if(ring < 0) throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring));
   if(!(tolerance > 0 && tolerance < 1))
     throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(tolerance));
@@ -63,6 +66,18 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   Poisson_signature_result r;
   auto start = std::chrono::steady_clock::now();
   r.geometry = read_mesh_geometry(tm, np);
+  r.statistics.holes_closed = r.geometry.number_of_holes;
+  r.statistics.border_edges = r.geometry.number_of_border_edges;
+  if(r.geometry.number_of_holes > 0 && !close_holes)
+    throw Invalid_input_error("the mesh is open: " + std::to_string(r.geometry.number_of_holes) + " holes, " +
+                              std::to_string(r.geometry.number_of_border_edges) +
+                              " border edges (refused: close_holes is false, --refuse-open)");
+  {
+    // The grid's size is known from the box alone: refuse it before allocating anything.
+    const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry.lo, r.geometry.hi, resolution);
+    check_memory(estimated_solve_bytes(d.voxels, 0, solver), memory_limit,
+                 "a grid of " + d.to_string() + " voxels");
+  }
   r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, resolution, max_voxels);
   voxelize_with(method, tm, r.geometry, r.grid, np);
   r.statistics.seconds_voxelize = seconds_since(start);
@@ -72,6 +87,10 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   if(r.statistics.inside_voxels == 0)
     throw Invalid_input_error("no voxel centre is inside the mesh (is it closed and of some thickness? "
                               "raise the voxel resolution)");
+  r.statistics.estimated_bytes = estimated_solve_bytes(static_cast<double>(r.grid.number_of_voxels()),
+                                                       static_cast<double>(r.statistics.inside_voxels), solver);
+  check_memory(r.statistics.estimated_bytes, memory_limit,
+               "solving on " + std::to_string(r.statistics.inside_voxels) + " inside voxels");
 
   start = std::chrono::steady_clock::now();
   r.solution = solve_poisson(r.grid, solver, tolerance);
@@ -84,6 +103,8 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   r.face_signature = face_signature(r.geometry, vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring));
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();
   for(double& w : r.face_signature) w *= h2;
+  for(std::size_t f = 0; f < r.face_signature.size(); ++f)
+    if(r.face_signature[f] == 0 && r.geometry.faces[f].size() >= 3) ++r.statistics.zero_signature_faces;
   r.statistics.seconds_signature = seconds_since(start);
   return r;
 }
@@ -132,6 +153,16 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1.2e9}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{close_holes}
+///     \cgalParamDescription{an open mesh (border edges) is closed for the inside test, each hole by a fan of triangles from the centre of its border; with `false` it is refused}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{memory_limit}
+///     \cgalParamDescription{bytes the solve may use: a grid whose estimate (about 14 bytes per voxel and 300 per inside voxel, more for Cholesky) exceeds it is refused before it is allocated}
+///     \cgalParamType{double}
+///     \cgalParamDefault{three quarters of the physical memory (16 GiB where the system does not tell)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{statistics}
 ///     \cgalParamDescription{filled with the grid size, inside voxels, solver iterations, residual and stage times}
 ///     \cgalParamType{`CGAL_ext::Poisson_signature_statistics*`}
@@ -150,8 +181,14 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
 ///   \cgalParamNEnd
 /// \cgalNamedParamsEnd
 ///
+/// Open meshes: each hole (border cycle) is closed, for the inside test only, by a fan of
+/// triangles from the centre of its border; the faces and their signatures are the mesh's own.
+/// Overlapping shells and self-intersections: the union of what they enclose is inside (winding
+/// number); the orientation of the faces does not matter.
+///
 /// \throws CGAL_ext::Invalid_input_error for an empty mesh, non-finite coordinates, a grid over
-/// `maximum_voxels`, or a mesh with no inside voxel.
+/// `maximum_voxels` or a solve over `memory_limit`, an open mesh with `close_holes(false)`, or a
+/// mesh with no inside voxel (no volume, or thinner than a voxel everywhere).
 template <typename TriangleMesh, typename FaceSignatureMap,
           typename NamedParameters = CGAL::parameters::Default_named_parameters>
 void poisson_shape_signature(const TriangleMesh& tm, FaceSignatureMap signature,

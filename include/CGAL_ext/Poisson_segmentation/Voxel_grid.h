@@ -6,6 +6,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -27,11 +28,21 @@ public:
 
   Voxel_grid() = default;
 
-  /// The grid over the box [lo, hi] with `resolution` voxels along its longest side,
-  /// `margin` of them on each end. Throws `Invalid_input_error` for a box of no extent,
-  /// a resolution below 8, or more than `maximum_voxels` voxels.
-  Voxel_grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int resolution,
-             double maximum_voxels = defaults::maximum_voxels)
+  /// The shape of the grid over [lo, hi] at `resolution`, computed without allocating it.
+  struct Dimensions
+  {
+    std::array<int, 3> n = {{0, 0, 0}};
+    std::array<double, 3> origin = {{0, 0, 0}};
+    double h = 0;
+    double voxels = 0;
+    std::string to_string() const
+    {
+      return std::to_string(n[0]) + "x" + std::to_string(n[1]) + "x" + std::to_string(n[2]);
+    }
+  };
+
+  /// Throws `Invalid_input_error` for a box of no extent or a resolution below 8.
+  static Dimensions dimensions(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int resolution)
   {
     if(resolution < 8)
       throw Invalid_input_error("voxel resolution must be at least 8, got " + std::to_string(resolution));
@@ -43,22 +54,35 @@ public:
     }
     if(!(longest > 0))
       throw Invalid_input_error("the mesh has no extent (all points coincide)");
-    m_h = longest / (resolution - 2 * margin);
-    double total = 1;
+    Dimensions d;
+    d.h = longest / (resolution - 2 * margin);
+    d.voxels = 1;
     for(int a = 0; a < 3; ++a) {
       const double extent = hi[a] - lo[a];
       // The small slack keeps the longest side at exactly `resolution` despite rounding.
-      const int inner = (std::max)(1, static_cast<int>(std::ceil(extent / m_h - 1e-9)));
-      m_n[a] = inner + 2 * margin;
-      m_origin[a] = 0.5 * (lo[a] + hi[a]) - 0.5 * m_n[a] * m_h;
-      total *= m_n[a];
+      const int inner = (std::max)(1, static_cast<int>(std::ceil(extent / d.h - 1e-9)));
+      d.n[a] = inner + 2 * margin;
+      d.origin[a] = 0.5 * (lo[a] + hi[a]) - 0.5 * d.n[a] * d.h;
+      d.voxels *= d.n[a];
     }
-    if(total > maximum_voxels)
-      throw Invalid_input_error("a grid of " + std::to_string(m_n[0]) + "x" + std::to_string(m_n[1]) + "x" +
-                                std::to_string(m_n[2]) + " voxels exceeds the limit of " +
+    return d;
+  }
+
+  /// The grid over the box [lo, hi] with `resolution` voxels along its longest side,
+  /// `margin` of them on each end. Throws `Invalid_input_error` for a box of no extent,
+  /// a resolution below 8, or more than `maximum_voxels` voxels.
+  Voxel_grid(const std::array<double, 3>& lo, const std::array<double, 3>& hi, int resolution,
+             double maximum_voxels = defaults::maximum_voxels)
+  {
+    const Dimensions d = dimensions(lo, hi, resolution);
+    if(d.voxels > maximum_voxels)
+      throw Invalid_input_error("a grid of " + d.to_string() + " voxels exceeds the limit of " +
                                 std::to_string(static_cast<long long>(maximum_voxels)) +
                                 " voxels (lower the voxel resolution or raise maximum_voxels)");
-    m_inside.assign(static_cast<std::size_t>(total), 0);
+    m_n = d.n;
+    m_origin = d.origin;
+    m_h = d.h;
+    m_inside.assign(static_cast<std::size_t>(d.voxels), 0);
   }
 
   int size(int axis) const { return m_n[axis]; }

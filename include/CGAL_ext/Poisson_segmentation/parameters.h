@@ -13,7 +13,9 @@ namespace CGAL_ext {
 
 /// How inside voxels are found (see `voxelize()`).
 enum class Voxelizer {
-  /// Ray parity: one ray per grid column through one `CGAL::AABB_tree`. Exact for closed meshes.
+  /// Rays through one `CGAL::AABB_tree`, one per grid column, counting signed crossings: the
+  /// winding number, which is ray parity on a clean closed mesh, and the union of the shells
+  /// where they overlap or pass through themselves. Exact (exact predicates, no perturbation).
   AABB_RAY_PARITY,
   /// The paper's depth-buffer method (Karabassi et al. 1999, paper Eq. 5): inside the first and
   /// last surface hit along all three axes. Over-fills concavities that no axis sees.
@@ -72,6 +74,10 @@ struct Poisson_signature_statistics
   double seconds_voxelize = 0;         ///< wall-clock time of the voxelization
   double seconds_solve = 0;            ///< wall-clock time of the Poisson solve
   double seconds_signature = 0;        ///< wall-clock time of the face signature
+  std::size_t holes_closed = 0;        ///< border cycles closed for the inside test
+  std::size_t border_edges = 0;        ///< edges with a face on one side only
+  std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
+  double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
 };
 
 namespace internal_np {
@@ -100,6 +106,8 @@ enum signature_map_t { signature_map };
 enum core_face_selection_t { core_face_selection };
 enum peak_face_rule_t { peak_face_rule };
 enum stump_boundary_ratio_t { stump_boundary_ratio };
+enum close_holes_t { close_holes };
+enum memory_limit_t { memory_limit };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -172,6 +180,8 @@ CGAL_EXT_NAMED_PARAMETER(signature_map)
 CGAL_EXT_NAMED_PARAMETER(core_face_selection)
 CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
+CGAL_EXT_NAMED_PARAMETER(close_holes)
+CGAL_EXT_NAMED_PARAMETER(memory_limit)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -189,6 +199,9 @@ constexpr double solver_tolerance = 1e-6;
 constexpr int signature_ring = 2;
 /// Grids with more voxels are refused up front (about 9 bytes per voxel plus ~120 per inside voxel).
 constexpr double maximum_voxels = 1.2e9;
+/// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
+/// refuses them with `Invalid_input_error`.
+constexpr bool close_holes = true;
 /// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README).
 constexpr double exit_threshold = 0.3;
 /// The core face of the package's strategy: robust to junction spikes (README).

@@ -19,6 +19,7 @@
 #include <array>
 #include <cstddef>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace CGAL_ext {
@@ -32,6 +33,7 @@ struct Projected_triangle
 {
   std::array<double, 3> u, v, depth;
   bool degenerate; // the triangle is parallel to the axis: its projection has no area
+  int facing;      // +1 when its normal points along +axis (a ray along +axis leaves there), else -1
   int axis;
   std::array<std::size_t, 3> vertices; // as given, before the counterclockwise reordering
 
@@ -46,6 +48,7 @@ struct Projected_triangle
     }
     const CGAL::Orientation o = orientation_at(0, 1, 2);
     degenerate = (o == CGAL::COLLINEAR);
+    facing = o == CGAL::NEGATIVE ? -1 : 1;
     if(o == CGAL::NEGATIVE) {
       std::swap(u[1], u[2]);
       std::swap(v[1], v[2]);
@@ -126,10 +129,14 @@ struct Projected_triangle
 
 } // namespace internal
 
-/// Marks the voxels of `grid` whose centre is inside the closed surface made of `triangles`
-/// by ray parity: one ray along x per grid column, its crossings collected with one
-/// `CGAL::AABB_tree` (`all_intersected_primitives`), each crossing tested exactly in projection
-/// under the top-left rule, sorted, and the voxels between odd and even crossings marked inside.
+/// Marks the voxels of `grid` whose centre is inside the closed surface made of `triangles`:
+/// one ray along x per grid column, its crossings collected with one `CGAL::AABB_tree`
+/// (`all_intersected_primitives`), each tested exactly in projection under the top-left rule and
+/// sorted; a centre is inside when the winding number there, the signed count of the crossings
+/// before it, is not 0. On a closed surface without self-intersections this is ray parity; where
+/// shells overlap or a surface passes through itself, the union of what they enclose is inside,
+/// and the orientation (outward or inward) does not matter. A column whose crossings do not sum
+/// to 0 crosses an open surface: its last crossing is ignored.
 inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
                                    const std::vector<std::array<std::size_t, 3>>& triangles,
                                    Voxel_grid& grid)
@@ -175,8 +182,11 @@ inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
       }
       if(crossings.size() < 2) continue;
       std::sort(crossings.begin(), crossings.end());
-      // A column with an odd count crosses an open surface: its last crossing is ignored.
+      int total = 0;
+      for(const auto& crossing : crossings) total -= projected[crossing.second].facing;
+      const std::size_t counted = total == 0 ? crossings.size() : crossings.size() - 1;
       std::size_t c = 0;
+      int winding = 0;
       for(int i = 0; i < nx; ++i) {
         const double x = grid.centre(0, i);
         auto passed = [&](const std::pair<double, std::size_t>& crossing) {
@@ -184,8 +194,8 @@ inline void voxelize_by_ray_parity(const internal::Mesh_geometry& geometry,
           if(crossing.first > x + tie) return false;
           return projected[crossing.second].is_beyond(geometry, {{x, y, z}});
         };
-        while(c < crossings.size() && passed(crossings[c])) ++c;
-        if(c % 2 == 1 && c < crossings.size()) grid.set_inside(grid.index(i, j, k), true);
+        for(; c < counted && passed(crossings[c]); ++c) winding -= projected[crossings[c].second].facing;
+        if(winding != 0 && c < counted) grid.set_inside(grid.index(i, j, k), true);
       }
     }
   }
@@ -280,12 +290,15 @@ void voxelize_with(Voxelizer method, const TriangleMesh& tm, const Mesh_geometry
 {
   switch(method) {
   case Voxelizer::AABB_RAY_PARITY:
-    voxelize_by_ray_parity(geometry, geometry.triangles(), grid);
+    voxelize_by_ray_parity(geometry, geometry.closed_triangles(), grid);
     break;
   case Voxelizer::Z_BUFFER:
-    voxelize_by_z_buffer(geometry, geometry.triangles(), grid);
+    voxelize_by_z_buffer(geometry, geometry.closed_triangles(), grid);
     break;
   case Voxelizer::SIDE_OF_TRIANGLE_MESH:
+    if(geometry.number_of_holes > 0)
+      throw Invalid_input_error("Side_of_triangle_mesh needs a closed mesh; this one has " +
+                                std::to_string(geometry.number_of_holes) + " holes (use the default voxelizer)");
     voxelize_by_side_of_triangle_mesh(tm, geometry, grid, np);
     break;
   }

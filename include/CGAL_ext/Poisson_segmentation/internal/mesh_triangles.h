@@ -6,6 +6,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -14,7 +15,9 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL_ext {
@@ -22,11 +25,17 @@ namespace internal {
 
 /// Points of the vertices (by vertex index), the faces as vertex index lists (by face index),
 /// and the bounding box. Coordinates are read with the traits' `Compute_x_3` and friends.
+/// Holes (border cycles) are closed for the inside test only: `hole_patches` fans each from the
+/// centre of its border, a point appended to `points` after the mesh's own vertices.
 struct Mesh_geometry
 {
   std::vector<std::array<double, 3>> points;
   std::vector<std::vector<std::size_t>> faces;
   std::array<double, 3> lo = {{0, 0, 0}}, hi = {{0, 0, 0}};
+  std::size_t number_of_vertices = 0;                   // points before the hole centres
+  std::size_t number_of_holes = 0;                      // border cycles
+  std::size_t number_of_border_edges = 0;               // edges on one face only
+  std::vector<std::array<std::size_t, 3>> hole_patches; // oriented as the faces around them
 
   /// Triangles of a fan triangulation of every face (a triangle mesh keeps its faces).
   std::vector<std::array<std::size_t, 3>> triangles() const
@@ -38,7 +47,51 @@ struct Mesh_geometry
         result.push_back({{f[0], f[i], f[i + 1]}});
     return result;
   }
+
+  /// The triangles with the hole patches: a closed surface, whose winding number is defined.
+  std::vector<std::array<std::size_t, 3>> closed_triangles() const
+  {
+    std::vector<std::array<std::size_t, 3>> result = triangles();
+    result.insert(result.end(), hole_patches.begin(), hole_patches.end());
+    return result;
+  }
 };
+
+/// Fans every border cycle of `tm` from the centre of its border (the length-weighted mean of
+/// its edges' midpoints). Any patch closes the surface for a winding-number test; a fan is O(n),
+/// deterministic and never fails, unlike an optimal patch (O(n^3)) on the large holes of scans.
+template <typename TriangleMesh, typename VertexIndexMap>
+void close_holes(const TriangleMesh& tm, const VertexIndexMap& vim, Mesh_geometry& g)
+{
+  using halfedge_descriptor = typename boost::graph_traits<TriangleMesh>::halfedge_descriptor;
+  std::vector<halfedge_descriptor> cycles;
+  CGAL::Polygon_mesh_processing::extract_boundary_cycles(tm, std::back_inserter(cycles));
+  for(halfedge_descriptor start : cycles) {
+    std::vector<std::pair<std::size_t, std::size_t>> edges;
+    std::array<double, 3> centre = {{0, 0, 0}};
+    double length = 0;
+    for(halfedge_descriptor h : CGAL::halfedges_around_face(start, tm)) {
+      const std::size_t a = static_cast<std::size_t>(get(vim, source(h, tm)));
+      const std::size_t b = static_cast<std::size_t>(get(vim, target(h, tm)));
+      edges.emplace_back(a, b);
+      double l2 = 0;
+      for(int c = 0; c < 3; ++c) l2 += (g.points[b][c] - g.points[a][c]) * (g.points[b][c] - g.points[a][c]);
+      const double l = std::sqrt(l2);
+      for(int c = 0; c < 3; ++c) centre[c] += l * 0.5 * (g.points[a][c] + g.points[b][c]);
+      length += l;
+    }
+    g.number_of_border_edges += edges.size();
+    ++g.number_of_holes;
+    if(edges.size() < 3) continue; // a two-edge cycle is closed already: its edges cancel
+    if(length > 0)
+      for(double& x : centre) x /= length;
+    else
+      centre = g.points[edges[0].first];
+    const std::size_t c = g.points.size();
+    g.points.push_back(centre);
+    for(const auto& e : edges) g.hole_patches.push_back({{e.first, e.second, c}});
+  }
+}
 
 /// Reads the geometry of `tm`; throws `Invalid_input_error` on an empty mesh or on
 /// non-finite coordinates.
@@ -86,6 +139,8 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
       g.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
   }
+  g.number_of_vertices = g.points.size();
+  close_holes(tm, vim, g);
   return g;
 }
 
