@@ -179,7 +179,9 @@ inline Input_mesh read_input_mesh(const std::string& path)
     Silenced_cerr quiet;
     read = CGAL::IO::read_polygon_soup(path, in.points, in.polygons, CGAL::parameters::verbose(false));
   }
-  if(!read) throw std::runtime_error(path + ": cannot read it as " + extension.substr(1) + " (truncated or not a mesh)");
+  if(!read)
+    throw std::runtime_error(path + ": cannot read it as " + extension.substr(1) +
+                             " (truncated, a vertex index out of range, a number that is not one, or not a mesh)");
   std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
   build_mesh(in, triangles, path);
   return in;

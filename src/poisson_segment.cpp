@@ -359,6 +359,12 @@ int run(const Options& o)
   note(in.points_split, "vertices split where the surface is not manifold");
   note(sig.holes_closed, "holes closed for the inside test");
   note(self_intersections, "pairs of faces intersect (their overlap counts as inside)");
+  // U of a ball of r voxels peaks at r^2/6: under 0.75, nothing is 5 voxels across (the
+  // thinnest PSB meshes, glasses, reach 0.8 at the default resolution).
+  if(sig.inside_voxels > 0 && sig.max_potential < 0.75)
+    std::cerr << "poisson_segment: warning: " << name << ": the shape is at most "
+              << static_cast<int>(std::ceil(2 * std::sqrt(6 * sig.max_potential) - 1e-9))
+              << " voxels across at its thickest, too few for a meaningful signature; raise --resolution\n";
   if(sig.zero_signature_faces * 100 > in.mesh.number_of_faces())
     std::cerr << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of "
               << in.mesh.number_of_faces() << " faces are thinner than a voxel (signature 0); raise --resolution\n";
@@ -378,7 +384,7 @@ int run(const Options& o)
       << ", \"voxelizer\": " << json_string(o.voxelizer_name) << ", \"solver\": " << json_string(o.solver_name)
       << ", \"solver_iterations\": " << sig.solver_iterations
       << ", \"solver_relative_residual\": " << sig.solver_relative_residual << ", \"ring\": " << o.ring
-      << ", \"max_signature\": " << max_signature << ", \"zero_signature_faces\": " << sig.zero_signature_faces
+      << ", \"max_signature\": " << max_signature << ", \"max_potential\": " << sig.max_potential << ", \"zero_signature_faces\": " << sig.zero_signature_faces
       << ", \"holes_closed\": " << sig.holes_closed << ", \"border_edges\": " << sig.border_edges
       << ", \"estimated_memory_bytes\": " << static_cast<long long>(sig.estimated_bytes) << ", \"repairs\": {\"merged_points\": "
       << in.merged_points << ", \"polygons_triangulated\": " << in.polygons_split

@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One binary for the whole suite: CGAL's templates compile slowly, so files are few and large.
-add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_segmentation.cpp test_metrics.cpp)
+add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_segmentation.cpp
+                            test_metrics.cpp test_robustness.cpp)
 target_link_libraries(poisson_tests PRIVATE CGAL_ext::CGAL_ext GTest::gtest GTest::gtest_main)
 if(CGAL_EXT_SAMPLE_MESH_DIR)
   target_compile_definitions(poisson_tests PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
@@ -11,3 +12,5 @@ gtest_discover_tests(poisson_tests DISCOVERY_TIMEOUT 60)
 
 add_test(NAME poisson_segment_tool
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool_test.sh $<TARGET_FILE:poisson_segment> "${CGAL_EXT_SAMPLE_MESH_DIR}")
+add_test(NAME poisson_segment_bad_input
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:poisson_segment> "${CMAKE_SOURCE_DIR}/../shared/data")

@@ -67,10 +67,37 @@ inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::ar
   return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
 
+// Flips the normals of every shell (vertex-connected, holes closed) that encloses a negative
+// volume, so that concave and convex creases do not depend on the faces' orientation.
+inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::array<double, 3>>& normal)
+{
+  std::vector<std::size_t> parent(g.points.size());
+  for(std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
+  auto root = [&parent](std::size_t v) {
+    while(parent[v] != v) v = parent[v] = parent[parent[v]];
+    return v;
+  };
+  const std::vector<std::array<std::size_t, 3>> triangles = g.closed_triangles();
+  for(const auto& t : triangles) {
+    parent[root(t[1])] = root(t[0]);
+    parent[root(t[2])] = root(t[0]);
+  }
+  // Six times the signed volume, about the box's centre to keep the sums well conditioned.
+  std::array<double, 3> o;
+  for(int a = 0; a < 3; ++a) o[a] = 0.5 * (g.lo[a] + g.hi[a]);
+  std::vector<double> volume(g.points.size(), 0.0);
+  for(const auto& t : triangles)
+    volume[root(t[0])] += dot3(sub(g.points[t[0]], o), cross(sub(g.points[t[1]], o), sub(g.points[t[2]], o)));
+  for(std::size_t f = 0; f < g.faces.size(); ++f)
+    if(!g.faces[f].empty() && volume[root(g.faces[f][0])] < 0)
+      for(double& c : normal[f]) c = -c;
+}
+
 } // namespace internal
 
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
-/// Faces are nodes by face index; border edges and non-manifold pairings are skipped.
+/// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
+/// point out of the volume each shell encloses, whichever way its faces are oriented.
 template <typename TriangleMesh, typename NamedParameters>
 Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometry& geometry, const NamedParameters& np)
 {
@@ -103,6 +130,8 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometr
     d.centroid[f] = c;
     d.normal[f] = nrm;
   }
+
+  internal::orient_normals_outwards(geometry, d.normal);
 
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Awkward and bad input for the library: open meshes, orientation, overlapping shells, huge and
+// tiny coordinates, meshes with no volume or non-finite points, and the memory bound.
+
+#include "test_support.h"
+
+#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/transform.h>
+
+#include <chrono>
+#include <limits>
+#include <set>
+
+using namespace test_support;
+namespace P = CGAL_ext::parameters;
+
+namespace {
+
+template <typename NP>
+std::vector<std::size_t> segment(const Mesh& m, const NP& np, std::size_t* parts = nullptr)
+{
+  Mesh copy = m;
+  auto labels = copy.add_property_map<Mesh::Face_index, std::size_t>("f:label", 0).first;
+  const std::size_t k = CGAL_ext::poisson_segmentation(copy, labels, np);
+  if(parts) *parts = k;
+  std::vector<std::size_t> result;
+  for(auto f : copy.faces()) result.push_back(labels[f]);
+  return result;
+}
+
+// The mesh without the faces around the vertex farthest along `direction` (their 2-ring): a
+// hole at a limb's tip. `kept` receives, per remaining face, its index in `m`.
+Mesh with_hole(const Mesh& m, const std::array<double, 3>& direction, std::vector<std::size_t>& kept)
+{
+  Mesh::Vertex_index tip;
+  double best = -std::numeric_limits<double>::infinity();
+  for(auto v : m.vertices()) {
+    const Point& p = m.point(v);
+    const double d = p.x() * direction[0] + p.y() * direction[1] + p.z() * direction[2];
+    if(d > best) {
+      best = d;
+      tip = v;
+    }
+  }
+  std::set<Mesh::Face_index> removed;
+  std::set<Mesh::Vertex_index> ring = {tip};
+  for(int r = 0; r < 2; ++r) {
+    std::set<Mesh::Vertex_index> next = ring;
+    for(auto v : ring)
+      for(auto f : CGAL::faces_around_target(m.halfedge(v), m))
+        if(f != Mesh::null_face()) {
+          removed.insert(f);
+          for(auto w : CGAL::vertices_around_face(m.halfedge(f), m)) next.insert(w);
+        }
+    ring = next;
+  }
+  // Built anew, face by face: collect_garbage() would not keep the faces' order.
+  Mesh open;
+  for(auto v : m.vertices()) open.add_vertex(m.point(v));
+  kept.clear();
+  for(auto f : m.faces()) {
+    if(removed.count(f)) continue;
+    std::vector<Mesh::Vertex_index> ids;
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) ids.push_back(v);
+    open.add_face(ids);
+    kept.push_back(f.idx());
+  }
+  return open;
+}
+
+CGAL_ext::Poisson_signature_statistics signature_statistics(const Mesh& m)
+{
+  Mesh copy = m;
+  auto w = copy.add_property_map<Mesh::Face_index, double>("f:w", 0).first;
+  CGAL_ext::Poisson_signature_statistics s;
+  CGAL_ext::poisson_shape_signature(copy, w, P::statistics(&s));
+  return s;
+}
+
+} // namespace
+
+TEST(Robustness, HolesAreClosedForTheInsideTest)
+{
+  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5));
+  const Mesh closed = to_mesh(soup);
+  std::size_t closed_parts = 0;
+  const auto closed_labels = segment(closed, CGAL::parameters::default_values(), &closed_parts);
+  const auto closed_stats = signature_statistics(closed);
+  for(const std::array<double, 3>& direction : {std::array<double, 3>{{1, 0, 0}}, std::array<double, 3>{{0, 0, 1}},
+                                                 std::array<double, 3>{{-0.3, 1, 0.2}}}) {
+    std::vector<std::size_t> kept;
+    const Mesh open = with_hole(closed, direction, kept);
+    ASSERT_FALSE(CGAL::is_closed(open));
+    const auto stats = signature_statistics(open);
+    EXPECT_EQ(stats.holes_closed, 1u);
+    EXPECT_GT(stats.border_edges, 6u);
+    // The fan closes the hole about where the surface was: nearly the same volume.
+    EXPECT_NEAR(double(stats.inside_voxels), double(closed_stats.inside_voxels), 0.003 * closed_stats.inside_voxels);
+    std::size_t parts = 0;
+    const auto labels = segment(open, CGAL::parameters::default_values(), &parts);
+    EXPECT_EQ(parts, closed_parts);
+    std::vector<std::size_t> truth, reference;
+    for(std::size_t f : kept) {
+      truth.push_back(soup.labels[f]);
+      reference.push_back(closed_labels[f]);
+    }
+    EXPECT_LT(CGAL_ext::rand_index_error(labels, truth), 0.03);
+    EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.02);
+    EXPECT_THROW(segment(open, P::close_holes(false)), CGAL_ext::Invalid_input_error);
+  }
+}
+
+TEST(Robustness, ARealOpenMeshIsClosedLikeItsHole)
+{
+  Mesh mushroom;
+  REQUIRE_SAMPLE_MESH("mushroom.off", mushroom);
+  ASSERT_FALSE(CGAL::is_closed(mushroom));
+  const auto stats = signature_statistics(mushroom);
+  EXPECT_EQ(stats.holes_closed, 1u);
+  // Open at the bottom of its stem: closed, the stem is solid, nothing is thinner than a voxel.
+  EXPECT_GT(stats.inside_voxels, 40000u);
+  EXPECT_EQ(stats.zero_signature_faces, 0u);
+}
+
+TEST(Robustness, OrientationDoesNotMatter)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4)));
+  Mesh inverted = m;
+  CGAL::Polygon_mesh_processing::reverse_face_orientations(inverted);
+  const auto a = CGAL_ext::voxelize(m), b = CGAL_ext::voxelize(inverted);
+  EXPECT_EQ(a.inside_flags(), b.inside_flags());
+  EXPECT_EQ(segment(m, CGAL::parameters::default_values()), segment(inverted, CGAL::parameters::default_values()));
+}
+
+TEST(Robustness, OverlappingShellsEncloseTheirUnion)
+{
+  // Two unit cubes overlapping in a 0.5 x 1 x 1 slab, as one mesh of two components: parity
+  // would leave the slab outside; the winding number counts it twice, inside.
+  CGAL_ext::Triangle_soup soup = CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}});
+  const CGAL_ext::Triangle_soup second = CGAL_ext::make_box({{0.5, 0.0, 0.0}}, {{1.5, 1, 1}});
+  const std::size_t offset = soup.points.size();
+  soup.points.insert(soup.points.end(), second.points.begin(), second.points.end());
+  for(auto t : second.triangles) soup.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
+  soup.labels.resize(soup.triangles.size(), 0);
+  const Mesh m = to_mesh(soup);
+  const CGAL_ext::Voxel_grid grid = CGAL_ext::voxelize(m, P::voxel_resolution(64));
+  EXPECT_NEAR(grid.inside_volume(), 1.5, 0.03);
+  EXPECT_TRUE(grid.is_inside(grid.cell(0, 0.75), grid.cell(1, 0.5), grid.cell(2, 0.5)));
+}
+
+TEST(Robustness, HugeAndTinyCoordinatesGiveTheSameParts)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5)));
+  std::size_t parts = 0;
+  const auto reference = segment(m, CGAL::parameters::default_values(), &parts);
+  for(const double scale : {1e-6, 1e6}) {
+    Mesh scaled = m;
+    CGAL::Polygon_mesh_processing::transform(Kernel::Aff_transformation_3(CGAL::SCALING, scale), scaled);
+    std::size_t k = 0;
+    const auto labels = segment(scaled, CGAL::parameters::default_values(), &k);
+    EXPECT_EQ(k, parts) << scale;
+    EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.01) << scale;
+  }
+  // Far from the origin: 1e6 away, the shape (about 3 units) keeps 10 digits of precision.
+  Mesh far = m;
+  CGAL::Polygon_mesh_processing::transform(Kernel::Aff_transformation_3(CGAL::TRANSLATION, Kernel::Vector_3(1e6, -2e6, 3e6)), far);
+  std::size_t k = 0;
+  const auto labels = segment(far, CGAL::parameters::default_values(), &k);
+  EXPECT_EQ(k, parts);
+  EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.01);
+}
+
+TEST(Robustness, NoVolumeAndNonFinitePointsAreRefused)
+{
+  Mesh flat;
+  const auto a = flat.add_vertex(Point(0, 0, 0)), b = flat.add_vertex(Point(1, 0, 0)), c = flat.add_vertex(Point(1, 1, 0)),
+             d = flat.add_vertex(Point(0, 1, 0));
+  flat.add_face(a, b, c);
+  flat.add_face(a, c, d);
+  try {
+    segment(flat, CGAL::parameters::default_values());
+    ADD_FAILURE() << "a flat mesh was segmented";
+  } catch(const CGAL_ext::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no voxel centre is inside"), std::string::npos) << e.what();
+  }
+  Mesh nan = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 1));
+  nan.point(*nan.vertices().begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_THROW(segment(nan, CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
+  Mesh infinite = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 1));
+  infinite.point(*infinite.vertices().begin()) = Point(0, std::numeric_limits<double>::infinity(), 0);
+  EXPECT_THROW(segment(infinite, CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(Mesh(), CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
+}
+
+TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
+{
+  const Mesh m = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 2));
+  try {
+    segment(m, P::memory_limit(1e6));
+    ADD_FAILURE() << "no refusal";
+  } catch(const CGAL_ext::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("over the memory limit of 0.00 GB"), std::string::npos) << e.what();
+  }
+  // 2048^3 voxels (8.6e9, about 120 GB): refused from the box alone, at once.
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(segment(m, P::voxel_resolution(2048) | P::maximum_voxels(1e12) | P::memory_limit(64e9)),
+               CGAL_ext::Invalid_input_error);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // The estimate is filled in and below the limit on an accepted run.
+  const auto s = signature_statistics(m);
+  EXPECT_GT(s.estimated_bytes, 14.0 * s.grid_size[0] * s.grid_size[1] * s.grid_size[2]);
+}
