@@ -8,10 +8,21 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+include(GNUInstallDirs)
 
 option(CGAL_EXT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CGAL_EXT_BUILD_EXAMPLES "Build the example programs" ON)
 option(CGAL_EXT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(CGAL_EXT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize)" OFF)
+option(CGAL_EXT_BUILD_FUZZERS "Build the libFuzzer target (needs clang; scripts/fuzz)" OFF)
+
+if(CGAL_EXT_SANITIZE)
+  # Any undefined behaviour fails the run instead of printing and going on, except the checks
+  # that test/ubsan_suppressions.txt may suppress (a CGAL defect), which must be recoverable.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize-recover=float-cast-overflow
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 # CGAL's own CMake scripts otherwise override the build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
@@ -48,5 +59,28 @@ endif()
 if(CGAL_EXT_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
 endif()
+if(CGAL_EXT_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
+endif()
 
-install(DIRECTORY include/CGAL_ext DESTINATION include)
+# The manual (Doxygen): cmake --build build --target doc -> build/doc/html/index.html.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(doc/Doxyfile.in ${CMAKE_BINARY_DIR}/doc/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc/Doxyfile
+                    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/doc
+                    COMMENT "Building the manual into ${CMAKE_BINARY_DIR}/doc/html")
+endif()
+
+# Installation: the headers, the tools, and a CMake package for find_package(CGAL_ext).
+include(CMakePackageConfigHelpers)
+set(CGAL_EXT_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/CGAL_ext)
+install(DIRECTORY include/CGAL_ext DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_ext EXPORT CGAL_extTargets)
+install(EXPORT CGAL_extTargets NAMESPACE CGAL_ext:: DESTINATION ${CGAL_EXT_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/CGAL_extConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfig.cmake
+                              INSTALL_DESTINATION ${CGAL_EXT_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfigVersion.cmake
+        DESTINATION ${CGAL_EXT_INSTALL_CMAKEDIR})

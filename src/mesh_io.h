@@ -165,7 +165,9 @@ inline Input_mesh read_input_mesh(const std::string& path)
   namespace fs = std::filesystem;
   std::error_code ec;
   if(!fs::exists(path, ec)) throw std::runtime_error(path + ": no such file");
-  if(!fs::is_regular_file(path, ec)) throw std::runtime_error(path + ": not a regular file");
+  if(!fs::is_regular_file(path, ec))
+    throw std::runtime_error(path + ": not a regular file" +
+                             (fs::is_directory(path, ec) ? " (a folder: segment its meshes with --output-dir DIR)" : ""));
   std::string extension = fs::path(path).extension().string();
   for(char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if(extension != ".off" && extension != ".obj" && extension != ".ply" && extension != ".stl")

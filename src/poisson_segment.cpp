@@ -12,6 +12,12 @@
 #include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>
+#include <atomic>
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
 #include <chrono>
 #include <cstdlib>
 #include <iostream>
@@ -24,6 +30,7 @@ namespace {
 
 const char* const usage_text =
     "usage: poisson_segment [options] [MESH]\n"
+    "       poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
     "\n"
     "Segments MESH (OFF, OBJ, PLY or STL; non-triangle faces are triangulated, outputs stay per\n"
     "input face) into parts by the Poisson equation (Pan, Chen and Liu 2009). Without MESH, a\n"
@@ -55,9 +62,20 @@ const char* const usage_text =
   "  --memory-limit GB     refuse a grid whose solve would need more (default 3/4 of the RAM)\n"
   "  --check               also count self-intersecting face pairs (PMP::self_intersections)\n"
   "  --json                print one JSON object with counts and stage times on stdout\n"
+  "  --verbose             report each stage on stderr with its time and key numbers\n"
+  "\n"
+  "several meshes (batch mode):\n"
+  "  poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
+  "  --output-dir DIR      write DIR/<name>.seg (and the --formats asked for) per mesh\n"
+  "  --formats LIST        comma-separated from seg, ply, signature (.sig) (default seg)\n"
+  "  --jobs N              meshes segmented at once, on N threads (default 1)\n"
+  "  --summary FILE        one JSON object per mesh and line (default DIR/summary.jsonl), with\n"
+  "                        \"status\": \"ok\" or \"error\" and the reason; --json prints them too\n"
+  "  Progress (mesh i of n, time left) goes to stderr; a bad mesh is reported and skipped.\n"
     "  --help                print this help\n"
     "\n"
-    "exit status: 0 success, 1 unreadable or invalid mesh or output, 2 usage error\n";
+    "exit status: 0 success, 1 unreadable or invalid mesh or output (in batch mode: any mesh\n"
+    "failed), 2 usage error\n";
 
 struct Usage_error : std::runtime_error
 {
@@ -87,6 +105,13 @@ struct Options
   bool refuse_open = false;
   double memory_limit = CGAL_ext::internal::default_memory_limit();
   bool check = false;
+  bool verbose = false;
+  // Batch mode: several inputs or a folder, with --output-dir.
+  std::vector<std::string> inputs;
+  bool batch = false;
+  std::string output_dir, summary_file;
+  std::set<std::string> formats = {"seg"};
+  int jobs = 1;
 };
 
 int parse_int(const std::string& flag, const std::string& value, int lo, int hi)
@@ -182,13 +207,38 @@ Options parse(int argc, char** argv)
       o.memory_limit = parse_double(a, value(), 0, 1e9) * 1e9;
     } else if(a == "--check") {
       o.check = true;
+    } else if(a == "--verbose") {
+      o.verbose = true;
+    } else if(a == "--output-dir") {
+      o.output_dir = value();
+    } else if(a == "--summary") {
+      o.summary_file = value();
+    } else if(a == "--formats") {
+      o.formats.clear();
+      std::stringstream list(value());
+      for(std::string f; std::getline(list, f, ',');) {
+        if(f != "seg" && f != "ply" && f != "signature")
+          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, got '" + f + "'");
+        o.formats.insert(f);
+      }
+    } else if(a == "--jobs") {
+      o.jobs = parse_int(a, value(), 1, 1024);
     } else if(!a.empty() && a[0] == '-') {
       throw Usage_error("unknown option " + a);
-    } else if(o.mesh.empty()) {
-      o.mesh = a;
     } else {
-      throw Usage_error("more than one mesh given ('" + o.mesh + "' and '" + a + "')");
+      o.inputs.push_back(a);
     }
+  }
+  // One folder alone is batch mode only with --output-dir (else it is refused as not a mesh).
+  o.batch = o.inputs.size() > 1 || !o.output_dir.empty();
+  if(o.batch) {
+    if(o.output_dir.empty()) throw Usage_error("several meshes or a folder need --output-dir");
+    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty())
+      throw Usage_error("--seg, --ply and --signature name one mesh's outputs; with several meshes use --output-dir and --formats");
+    if(o.inputs.empty()) throw Usage_error("--output-dir needs meshes or folders to read");
+  } else {
+    if(o.jobs != 1 || !o.summary_file.empty()) throw Usage_error("--jobs and --summary are for several meshes (with --output-dir)");
+    if(!o.inputs.empty()) o.mesh = o.inputs[0];
   }
   return o;
 }
@@ -264,7 +314,14 @@ std::vector<std::size_t> per_input_face_label(const tools::Input_mesh& in, const
   return result;
 }
 
-int run(const Options& o)
+// What one mesh gave: its JSON object (the --json line) and its one-line text summary.
+struct Mesh_result
+{
+  std::string json, text;
+  double seconds = 0;
+};
+
+Mesh_result process_mesh(const Options& o)
 {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
@@ -274,7 +331,8 @@ int run(const Options& o)
   namespace P = CGAL_ext::parameters;
   const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
                             P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
-                            P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit);
+                            P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) |
+                            P::verbose(o.verbose);
 
   CGAL_ext::Poisson_segmentation_statistics stats;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
@@ -369,7 +427,9 @@ int run(const Options& o)
     std::cerr << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of "
               << in.mesh.number_of_faces() << " faces are thinner than a voxel (signature 0); raise --resolution\n";
 
-  if(o.json) {
+  Mesh_result result;
+  result.seconds = total;
+  {
     std::ostringstream j;
     j.precision(6);
     j << "{\"mesh\": " << json_string(o.mesh.empty() ? "generated:torso+5 limbs" : o.mesh)
@@ -398,19 +458,139 @@ int run(const Options& o)
       << ", \"dual_graph\": " << stats.seconds_dual_graph << ", \"decomposition\": " << stats.seconds_decomposition
       << ", \"refinement\": " << stats.seconds_refinement;
     if(o.method == "sdf") j << ", \"sdf_values\": " << seconds_sdf_values << ", \"sdf_segmentation\": " << seconds_sdf;
-    j << ", \"write\": " << seconds_write << "}}";
-    std::cout << j.str() << std::endl;
-  } else {
-    std::cout << (o.mesh.empty() ? std::string("generated torso with 5 limbs") : o.mesh) << ": " << in.polygons.size()
-              << " faces, ";
-    if(o.signature_only)
-      std::cout << sig.inside_voxels << " inside voxels, signature in [0, " << max_signature << "]";
-    else
-      std::cout << parts << " parts (" << o.method << ")";
-    std::cout << ", " << total << " s\n";
+    j << ", \"write\": " << seconds_write << "}";
+    result.json = j.str();
   }
+  std::ostringstream t;
+  t << (o.mesh.empty() ? std::string("generated torso with 5 limbs") : o.mesh) << ": " << in.polygons.size() << " faces, ";
+  if(o.signature_only)
+    t << sig.inside_voxels << " inside voxels, signature in [0, " << max_signature << "]";
+  else
+    t << parts << " parts (" << o.method << ")";
+  t << ", " << total << " s";
+  result.text = t.str();
+  return result;
+}
+
+// The meshes of the inputs: files as given, folders' mesh files (sorted, not recursive).
+std::vector<std::string> expand_inputs(const std::vector<std::string>& inputs)
+{
+  namespace fs = std::filesystem;
+  std::vector<std::string> meshes;
+  for(const std::string& input : inputs) {
+    std::error_code ec;
+    if(!fs::is_directory(input, ec)) {
+      meshes.push_back(input);
+      continue;
+    }
+    std::vector<std::string> found;
+    for(const auto& entry : fs::directory_iterator(input, ec)) {
+      std::string ext = entry.path().extension().string();
+      for(char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if(entry.is_regular_file() && (ext == ".off" || ext == ".obj" || ext == ".ply" || ext == ".stl"))
+        found.push_back(entry.path().string());
+    }
+    if(ec) throw Usage_error("cannot list the folder " + input + ": " + ec.message());
+    std::sort(found.begin(), found.end());
+    meshes.insert(meshes.end(), found.begin(), found.end());
+  }
+  return meshes;
+}
+
+std::string format_seconds(double s)
+{
+  char buffer[32];
+  if(s < 60) std::snprintf(buffer, sizeof buffer, "%.1f s", s);
+  else if(s < 3600) std::snprintf(buffer, sizeof buffer, "%d min %02d s", int(s) / 60, int(s) % 60);
+  else std::snprintf(buffer, sizeof buffer, "%d h %02d min", int(s) / 3600, (int(s) % 3600) / 60);
+  return buffer;
+}
+
+// Batch mode: every mesh an independent job on a pool of --jobs threads, outputs into
+// --output-dir, progress on stderr, a JSON line per mesh; a bad mesh is reported and skipped.
+int run_batch(const Options& o)
+{
+  namespace fs = std::filesystem;
+  const std::vector<std::string> meshes = expand_inputs(o.inputs);
+  if(meshes.empty()) throw Usage_error("no mesh files (.off, .obj, .ply, .stl) in the inputs");
+  std::error_code ec;
+  fs::create_directories(o.output_dir, ec);
+  if(!fs::is_directory(o.output_dir, ec))
+    throw std::runtime_error(o.output_dir + ": cannot create the output folder");
+  // One output name per mesh: two inputs of the same name would overwrite each other.
+  std::map<std::string, std::string> stem_of;
+  for(const std::string& m : meshes) {
+    const std::string stem = fs::path(m).stem().string();
+    const auto found = stem_of.emplace(stem, m);
+    if(!found.second) throw Usage_error("'" + found.first->second + "' and '" + m + "' would both write " + stem + ".*");
+  }
+
+  const std::size_t n = meshes.size();
+  std::vector<std::string> lines(n), failures(n);
+  std::atomic<std::size_t> next{0};
+  std::mutex progress_mutex;
+  std::size_t done = 0, failed = 0;
+  const auto start = std::chrono::steady_clock::now();
+  auto worker = [&]() {
+    for(std::size_t i; (i = next++) < n;) {
+      Options one = o;
+      one.mesh = meshes[i];
+      one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
+      const std::string base = (fs::path(o.output_dir) / fs::path(meshes[i]).stem()).string();
+      if(o.formats.count("seg")) one.seg_file = base + ".seg";
+      if(o.formats.count("ply")) one.ply_file = base + ".ply";
+      if(o.formats.count("signature")) one.signature_file = base + ".sig";
+      std::string text;
+      try {
+        const Mesh_result r = process_mesh(one);
+        lines[i] = r.json.substr(0, r.json.size() - 1) + ", \"status\": \"ok\"}";
+        text = r.text;
+      } catch(const std::bad_alloc&) {
+        failures[i] = "out of memory (lower --resolution)";
+      } catch(const std::exception& e) {
+        failures[i] = e.what();
+      }
+      if(!failures[i].empty())
+        lines[i] = "{\"mesh\": " + json_string(meshes[i]) + ", \"status\": \"error\", \"error\": " + json_string(failures[i]) + "}";
+      const std::lock_guard<std::mutex> lock(progress_mutex);
+      ++done;
+      failed += !failures[i].empty();
+      const double elapsed = CGAL_ext::internal::seconds_since(start);
+      std::cerr << "poisson_segment: [" << done << "/" << n << "] "
+                << (failures[i].empty() ? text : meshes[i] + ": FAILED: " + failures[i]) << "; "
+                << format_seconds(elapsed) << " elapsed, about " << format_seconds(elapsed / done * (n - done))
+                << " left\n";
+    }
+  };
+  std::vector<std::thread> pool;
+  const int threads = static_cast<int>((std::min)(static_cast<std::size_t>(o.jobs), n));
+  for(int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for(std::thread& t : pool) t.join();
+
+  const std::string summary = o.summary_file.empty() ? (fs::path(o.output_dir) / "summary.jsonl").string() : o.summary_file;
+  tools::write_file_atomically(summary, [&](std::ostream& out) {
+    for(const std::string& line : lines) out << line << '\n';
+  });
+  if(o.json)
+    for(const std::string& line : lines) std::cout << line << '\n';
+  std::cerr << "poisson_segment: " << n - failed << " of " << n << " meshes segmented in "
+            << format_seconds(CGAL_ext::internal::seconds_since(start)) << "; summary in " << summary << '\n';
+  if(failed > 0) {
+    std::cerr << "poisson_segment: " << failed << " failed:\n";
+    for(std::size_t i = 0; i < n; ++i)
+      if(!failures[i].empty()) std::cerr << "  " << failures[i] << '\n';
+  }
+  return failed > 0 ? 1 : 0;
+}
+
+int run(const Options& o)
+{
+  const Mesh_result r = process_mesh(o);
+  std::cout << (o.json ? r.json : r.text) << std::endl;
   return 0;
 }
+
 
 } // namespace
 
@@ -424,7 +604,10 @@ int main(int argc, char** argv)
     return 2;
   }
   try {
-    return run(o);
+    return o.batch ? run_batch(o) : run(o);
+  } catch(const Usage_error& e) {
+    std::cerr << "poisson_segment: " << e.what() << "\n(see poisson_segment --help)\n";
+    return 2;
   } catch(const std::bad_alloc&) {
     std::cerr << "poisson_segment: out of memory (lower --resolution)\n";
   } catch(const std::exception& e) {

@@ -14,3 +14,5 @@ add_test(NAME poisson_segment_tool
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool_test.sh $<TARGET_FILE:poisson_segment> "${CGAL_EXT_SAMPLE_MESH_DIR}")
 add_test(NAME poisson_segment_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:poisson_segment> "${CMAKE_SOURCE_DIR}/../shared/data")
+add_test(NAME install_and_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 4 parts")

@@ -20,6 +20,8 @@
 #include <cmath>
 #include <cstddef>
 #include <numeric>
+#include <sstream>
+#include <string>
 #include <vector>
 
 namespace CGAL_ext {
@@ -167,7 +169,12 @@ inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Dec
 ///     \cgalParamType{`std::vector<CGAL_ext::Decomposition_step>*`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{voxel_resolution, voxelizer, poisson_solver, solver_tolerance, signature_ring, maximum_voxels, statistics}
+///   \cgalParamNBegin{verbose}
+///     \cgalParamDescription{one line per stage on `std::cerr`: the grid and inside voxels, solver iterations and residual, the parts found per component with their w_diff, times}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{voxel_resolution, voxelizer, poisson_solver, solver_tolerance, signature_ring, maximum_voxels, close_holes, memory_limit, statistics}
 ///     \cgalParamDescription{the signature stage's, see `poisson_shape_signature()`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map, geom_traits, vertex_index_map, face_index_map}
@@ -211,6 +218,7 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   const int ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
   const double gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
   std::vector<Decomposition_step>* log = internal::decomposition_log_target(get_parameter(np, internal_np::decomposition_log));
+  const internal::Stage_reporter report(choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false));
 
   if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
     throw Invalid_input_error("the exit threshold must be in [0, 1]");
@@ -232,6 +240,7 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   std::vector<int> component;
   const std::size_t components = dual_connected_components(dual, component, real_face);
   stats.seconds_dual_graph = internal::seconds_since(start);
+  report("dual graph: ", n, " faces, ", components, " connected components, ", stats.seconds_dual_graph, " s");
 
   // Components largest first; among equals, the one with the smallest face index.
   std::vector<std::size_t> component_size(components, 0);
@@ -258,6 +267,18 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
                          : max_signature_face(r.face_signature, mask);
       recursive_decomposition(dual, r.face_signature, mask, dp, local, &component_log);
       stats.decomposition_steps += component_log.size();
+      if(report.on()) {
+        std::ostringstream cuts;
+        cuts.precision(3);
+        std::size_t made = 0;
+        for(const Decomposition_step& step : component_log)
+          if(step.cut) {
+            cuts << (made++ ? ", " : "") << step.w_diff;
+            if(step.extends_part > 0) cuts << " (extends part " << step.extends_part << ")";
+          }
+        report("decomposition of component ", stats.main_part_labels.size(), " (", component_size[c], " faces): ",
+               component_log.size(), " passes, ", made, " cuts, w_diff ", made ? cuts.str() : std::string("-"));
+      }
       if(log) log->insert(log->end(), component_log.begin(), component_log.end());
     }
     std::size_t k = merge_small_parts(dual, local, min_faces);
@@ -270,6 +291,7 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
       k = merge_small_parts(dual, local, min_faces);
     }
     stats.seconds_refinement += internal::seconds_since(start);
+    if(refine && k > 1) report("refinement of component ", stats.main_part_labels.size(), ": ", k, " parts after merging");
 
     stats.main_part_labels.push_back(next_label);
     for(std::size_t f = 0; f < n; ++f)
@@ -285,6 +307,8 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   internal::store_signature(get_parameter(np, internal_np::signature_map), tm, fim, r.face_signature);
   stats.components = components;
   stats.parts = (std::max)(next_label, std::size_t(1));
+  report("segmentation: ", stats.parts, " parts; decomposition ", stats.seconds_decomposition, " s, refinement ",
+         stats.seconds_refinement, " s");
   internal::store_statistics(get_parameter(np, internal_np::statistics), r.statistics);
   internal::store_segmentation_statistics(get_parameter(np, internal_np::segmentation_statistics), stats);
   return stats.parts;

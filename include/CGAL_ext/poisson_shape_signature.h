@@ -18,6 +18,8 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <chrono>
+#include <iostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,28 @@ inline double seconds_since(std::chrono::steady_clock::time_point start)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
+
+// One line per stage on std::cerr, written whole so that lines of parallel runs stay apart.
+class Stage_reporter
+{
+public:
+  explicit Stage_reporter(bool on) : m_on(on) {}
+  bool on() const { return m_on; }
+  template <typename... Parts>
+  void operator()(const Parts&... parts) const
+  {
+    if(!m_on) return;
+    std::ostringstream line;
+    line.precision(4);
+    line << "[CGAL_ext] ";
+    (line << ... << parts);
+    line << '\n';
+    std::cerr << line.str() << std::flush;
+  }
+
+private:
+  bool m_on;
+};
 
 // Writes statistics where the caller asked for them through the `statistics` named parameter.
 inline void store_statistics(CGAL::internal_np::Param_not_found, const Poisson_signature_statistics&) {}
@@ -59,6 +83,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   const double max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
   const bool close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
   const double memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), default_memory_limit());
+  const Stage_reporter report(choose_parameter(get_parameter(np, CGAL::internal_np::verbose), false));
   if(ring < 0) throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring));
   if(!(tolerance > 0 && tolerance < 1))
     throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(tolerance));
@@ -87,6 +112,9 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   if(r.statistics.inside_voxels == 0)
     throw Invalid_input_error("no voxel centre is inside the mesh (is it closed and of some thickness? "
                               "raise the voxel resolution)");
+  report("voxelize: ", r.grid.size(0), "x", r.grid.size(1), "x", r.grid.size(2), " grid, h = ", r.grid.voxel_size(), ", ",
+         r.statistics.inside_voxels, " inside voxels, ", r.geometry.number_of_holes, " holes closed, ",
+         r.statistics.seconds_voxelize, " s");
   r.statistics.estimated_bytes = estimated_solve_bytes(static_cast<double>(r.grid.number_of_voxels()),
                                                        static_cast<double>(r.statistics.inside_voxels), solver);
   check_memory(r.statistics.estimated_bytes, memory_limit,
@@ -98,6 +126,9 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   r.statistics.solver_iterations = r.solution.iterations;
   r.statistics.solver_relative_residual = r.solution.relative_residual;
   r.statistics.max_potential = r.solution.max_potential;
+  report("solve: ", r.solution.iterations, " iterations, relative residual ", r.solution.relative_residual,
+         ", max U ", r.solution.max_potential, " (grid units), estimate ", gigabytes(r.statistics.estimated_bytes), ", ",
+         r.statistics.seconds_solve, " s");
 
   start = std::chrono::steady_clock::now();
   r.face_signature = face_signature(r.geometry, vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring));
@@ -105,6 +136,8 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   for(double& w : r.face_signature) w *= h2;
   for(std::size_t f = 0; f < r.face_signature.size(); ++f)
     if(r.face_signature[f] == 0 && r.geometry.faces[f].size() >= 3) ++r.statistics.zero_signature_faces;
+  report("signature: ", r.face_signature.size(), " faces, ", r.statistics.zero_signature_faces,
+         " thinner than a voxel (signature 0), ", seconds_since(start), " s");
   r.statistics.seconds_signature = seconds_since(start);
   return r;
 }
@@ -162,6 +195,11 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
 ///     \cgalParamDescription{bytes the solve may use: a grid whose estimate (about 14 bytes per voxel and 300 per inside voxel, more for Cholesky) exceeds it is refused before it is allocated}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{three quarters of the physical memory (16 GiB where the system does not tell)}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{verbose}
+///     \cgalParamDescription{one line per stage on `std::cerr`, with its time and key numbers (CGAL's own `CGAL::parameters::verbose`)}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{statistics}
 ///     \cgalParamDescription{filled with the grid size, inside voxels, solver iterations, residual and stage times}

@@ -54,6 +54,8 @@ public:
     }
     if(!(longest > 0))
       throw Invalid_input_error("the mesh has no extent (all points coincide)");
+    if(!std::isfinite(longest))
+      throw Invalid_input_error("the mesh's extent overflows a double");
     Dimensions d;
     d.h = longest / (resolution - 2 * margin);
     d.voxels = 1;

@@ -141,6 +141,7 @@ namespace parameters {
 using CGAL::parameters::choose_parameter;
 using CGAL::parameters::default_values;
 using CGAL::parameters::get_parameter;
+using CGAL::parameters::verbose;
 using internal_np::operator|;
 
 /// Combines two lists of named parameters; the same as `a | b`.

@@ -316,6 +316,7 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
   internal::voxelize_by_side_of_triangle_mesh(tm, internal::read_mesh_geometry(tm, np), grid, np);
 }
 
+/// \ingroup PkgPoissonSegmentationRef
 /// Stage 1: the voxel grid of `tm` with its inside voxels marked.
 ///
 /// \cgalNamedParamsBegin

@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Installs the build into a scratch prefix and builds and runs test/outside_project against it
+# with find_package(CGAL_ext): the package as a user gets it. Usage: install_test.sh BUILD_DIR
+set -euo pipefail
+build=$1
+here=$(cd "$(dirname "$0")" && pwd)
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cmake --install "$build" --prefix "$work/prefix" >/dev/null
+test -f "$work/prefix/lib/cmake/CGAL_ext/CGAL_extConfig.cmake"
+test -f "$work/prefix/include/CGAL_ext/poisson_segmentation.h"
+test -x "$work/prefix/bin/poisson_segment"
+cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+cmake --build "$work/outside" >/dev/null
+"$work/outside/uses_cgal_ext"
