@@ -49,6 +49,16 @@ include(cmake/CGALSampleMeshes.cmake)
 if(CGAL_EXT_BUILD_TESTS)
   enable_testing()
 endif()
+
+# The manual (Doxygen): cmake --build build --target doc -> build/doc/html/index.html.
+find_package(Doxygen QUIET)
+if(DOXYGEN_FOUND)
+  configure_file(doc/Doxyfile.in ${CMAKE_BINARY_DIR}/doc/Doxyfile @ONLY)
+  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc/Doxyfile
+                    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/doc
+                    COMMENT "Building the manual into ${CMAKE_BINARY_DIR}/doc/html")
+endif()
+
 add_subdirectory(src)
 if(CGAL_EXT_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -61,15 +71,6 @@ if(CGAL_EXT_BUILD_BENCHMARKS)
 endif()
 if(CGAL_EXT_BUILD_FUZZERS)
   add_subdirectory(test/fuzz)
-endif()
-
-# The manual (Doxygen): cmake --build build --target doc -> build/doc/html/index.html.
-find_package(Doxygen QUIET)
-if(DOXYGEN_FOUND)
-  configure_file(doc/Doxyfile.in ${CMAKE_BINARY_DIR}/doc/Doxyfile @ONLY)
-  add_custom_target(doc COMMAND ${DOXYGEN_EXECUTABLE} ${CMAKE_BINARY_DIR}/doc/Doxyfile
-                    WORKING_DIRECTORY ${CMAKE_BINARY_DIR}/doc
-                    COMMENT "Building the manual into ${CMAKE_BINARY_DIR}/doc/html")
 endif()
 
 # Installation: the headers, the tools, and a CMake package for find_package(CGAL_ext).

@@ -13,6 +13,12 @@ gtest_discover_tests(poisson_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME poisson_segment_tool
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool_test.sh $<TARGET_FILE:poisson_segment> "${CGAL_EXT_SAMPLE_MESH_DIR}")
 add_test(NAME poisson_segment_bad_input
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:poisson_segment> "${CMAKE_SOURCE_DIR}/../shared/data")
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:poisson_segment> "${PROJECT_SOURCE_DIR}/../shared/data"
+                 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 add_test(NAME install_and_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 4 parts")
+add_test(NAME poisson_segment_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:poisson_segment>)
+if(TARGET doc)
+  add_test(NAME manual_builds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/manual_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(manual_builds PROPERTIES PASS_REGULAR_EXPRESSION "every named parameter documented")
+endif()

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # The tool on a corpus of bad and awkward meshes, generated here: the exact exit status, the
 # one-line reason, the repairs reported, and never an output file left after a failure.
-# Usage: bad_input_test.sh TOOL [SHARED_DATA_DIR]
+# Usage: bad_input_test.sh TOOL [SHARED_DATA_DIR] [FUZZ_DIR]
 set -u
 tool=$1
 data=${2:-}
+fuzz=${3:-}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passed=0
@@ -174,6 +175,25 @@ if [ -n "$data" ] && [ -f "$data/npm-meshes/teapot.off" ]; then
   run "teapot" 0 "6 holes closed" "$tool" --json --seg "$work/teapot.seg" "$data/npm-meshes/teapot.off"
   expect "teapot: labels per face" lines "$work/teapot.seg" 992
   expect "teapot: parts" test "$(json parts)" -ge 2
+fi
+# The fuzzer's seed corpus and the inputs it found crashing (fixed since): exit 0 or 1, never a
+# signal, a hang or a sanitizer abort.
+if [ -n "$fuzz" ]; then
+  for f in "$fuzz"/corpus/* "$fuzz"/regressions/*; do
+    [ -f "$f" ] || continue
+    case "$f" in *.off|*.obj|*.ply|*.stl) input=$f ;; *)
+      # Regressions are saved without an extension: read them as the fuzzer did.
+      ext=obj
+      head -c 3 "$f" | grep -q ply && ext=ply
+      head -c 8 "$f" | grep -q OFF && ext=off
+      head -c 5 "$f" | grep -q solid && ext=stl
+      input="$work/regression.$ext"
+      cp "$f" "$input" ;;
+    esac
+    timeout 60 "$tool" --resolution 16 "$input" >/dev/null 2>"$work/err"
+    status=$?
+    if [ "$status" -le 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: fuzz input $f: exit $status"; head -3 "$work/err"; fi
+  done
 fi
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

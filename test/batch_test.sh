@@ -1,0 +1,83 @@
+#!/usr/bin/env bash
+# Batch mode of poisson_segment (several meshes, a folder, --output-dir, --jobs, the JSON-lines
+# summary, going on past a bad mesh) and the README's GNU parallel recipe over a file list.
+# Usage: batch_test.sh TOOL
+set -u
+tool=$1
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+expect() { # expect NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+status() { "$@" >"$work/out" 2>"$work/err"; echo $?; }
+
+mkdir -p "$work/meshes"
+"$tool" --ply "$work/meshes/torso5.ply" >/dev/null
+printf 'OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n' >"$work/meshes/tetra.off"
+printf 'OFF\n8 6 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 2 3 7 6\n4 1 2 6 5\n4 0 4 7 3\n' >"$work/meshes/cube.off"
+head -c 2000 /dev/urandom >"$work/meshes/broken.off"
+echo "not a mesh" >"$work/meshes/notes.txt"
+
+# A folder with a bad mesh: the others are segmented, the bad one reported, exit 1.
+expect "folder with a bad mesh exits 1" test "$(status "$tool" --output-dir "$work/batch" --jobs 2 --formats seg,ply "$work/meshes")" -eq 1
+for m in torso5 tetra cube; do
+  expect "$m.seg written" test -s "$work/batch/$m.seg"
+  expect "$m.ply written" test -s "$work/batch/$m.ply"
+done
+expect "no output for the bad mesh" test ! -e "$work/batch/broken.seg"
+expect "no temporary files" test -z "$(find "$work/batch" -name '*.tmp~')"
+expect "summary: one line per mesh" test "$(wc -l <"$work/batch/summary.jsonl")" -eq 4
+expect "summary: input order (sorted folder)" test "$(grep -o '"mesh": "[^"]*' "$work/batch/summary.jsonl" | sed 's|.*/||' | tr '\n' ' ')" = "broken.off cube.off tetra.off torso5.ply "
+expect "summary: the bad mesh's status and reason" grep -q '"mesh": ".*broken.off", "status": "error", "error": ".*cannot read it as off' "$work/batch/summary.jsonl"
+expect "summary: parts and ok status" grep -q '"mesh": ".*torso5.ply".*"parts": 6.*"status": "ok"' "$work/batch/summary.jsonl"
+expect "progress: mesh i of n and time left" grep -q '^poisson_segment: \[4/4\] .*elapsed, about .* left$' "$work/err"
+expect "progress: the failure at the end" grep -q "^poisson_segment: 1 failed:" "$work/err"
+expect "progress: count" grep -q "3 of 4 meshes segmented" "$work/err"
+
+# Good meshes only, one thread, files given one by one: exit 0 and the same labels.
+expect "files, one job, exit 0" test "$(status "$tool" --output-dir "$work/one" --json --summary "$work/one.jsonl" \
+  "$work/meshes/torso5.ply" "$work/meshes/cube.off" "$work/meshes/tetra.off")" -eq 0
+expect "--json prints the summary lines" test "$(grep -c '"status": "ok"' "$work/out")" -eq 3
+expect "--summary names the file" test "$(wc -l <"$work/one.jsonl")" -eq 3
+for m in torso5 tetra cube; do
+  expect "$m: --jobs 1 and 2 agree" cmp -s "$work/one/$m.seg" "$work/batch/$m.seg"
+done
+"$tool" --seg "$work/single.seg" "$work/meshes/torso5.ply" >/dev/null 2>&1
+expect "batch labels equal the single-mesh run's" cmp -s "$work/single.seg" "$work/batch/torso5.seg"
+
+# Usage errors (exit 2).
+mkdir -p "$work/other"
+cp "$work/meshes/cube.off" "$work/other/cube.off"
+expect "two inputs of one name" test "$(status "$tool" --output-dir "$work/x" "$work/meshes/cube.off" "$work/other/cube.off")" -eq 2
+expect "--seg with several meshes" test "$(status "$tool" --seg a.seg "$work/meshes/cube.off" "$work/meshes/tetra.off")" -eq 2
+expect "several meshes without --output-dir" test "$(status "$tool" "$work/meshes/cube.off" "$work/meshes/tetra.off")" -eq 2
+expect "--jobs without batch" test "$(status "$tool" --jobs 2 "$work/meshes/cube.off")" -eq 2
+expect "bad --formats" test "$(status "$tool" --output-dir "$work/x" --formats seg,obj "$work/meshes")" -eq 2
+expect "a folder without meshes" test "$(status "$tool" --output-dir "$work/x" "$work/batch/..")" -eq 2
+
+# --verbose: each stage with its numbers.
+"$tool" --verbose "$work/meshes/torso5.ply" >/dev/null 2>"$work/verbose"
+for stage in "voxelize: .* inside voxels" "solve: [0-9]+ iterations, relative residual" "signature: " \
+             "dual graph: " "decomposition of component 0 .* cuts, w_diff " "segmentation: 6 parts"; do
+  expect "verbose: $stage" grep -Eq "\[CGAL_ext\] $stage" "$work/verbose"
+done
+
+# The README's GNU parallel recipe over a file list: the same labels as batch mode.
+if command -v parallel >/dev/null; then
+  ls "$work"/meshes/*.off "$work"/meshes/*.ply | grep -v broken >"$work/list.txt"
+  mkdir -p "$work/par"
+  parallel -j 2 --halt never "\"$tool\" --json --seg \"$work/par\"/{/.}.seg {}" <"$work/list.txt" >"$work/par/summary.jsonl" 2>/dev/null
+  expect "parallel: exit 0" test $? -eq 0
+  expect "parallel: a JSON line per mesh" test "$(wc -l <"$work/par/summary.jsonl")" -eq 3
+  for m in torso5 tetra cube; do
+    expect "parallel: $m as batch mode" cmp -s "$work/par/$m.seg" "$work/batch/$m.seg"
+  done
+else
+  echo "GNU parallel not installed: recipe not tested (scripts/setup installs it)"
+fi
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ]
