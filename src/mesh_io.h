@@ -17,6 +17,7 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <sstream>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -142,6 +143,30 @@ inline std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, 
   return triangles;
 }
 
+/// An empty string when the PLY header in `is` is well formed enough for CGAL's reader, else
+/// the reason. CGAL 5.5's PLY reader indexes past its element list on a `property` line that
+/// comes before any `element` line (found by the fuzzer), so such headers never reach it.
+/// Reads the header only; the caller rewinds the stream.
+inline std::string ply_header_problem(std::istream& is)
+{
+  std::string line;
+  if(!std::getline(is, line) || line.rfind("ply", 0) != 0) return "not a PLY file";
+  bool element = false;
+  for(std::size_t n = 0; std::getline(is, line); ++n) {
+    if(n > 10000) return "a PLY header of more than 10000 lines";
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if(keyword == "end_header") return "";
+    if(keyword == "element") element = true;
+    else if(keyword == "property" && !element) return "a PLY property before any element";
+    else if(keyword != "format" && keyword != "comment" && keyword != "obj_info" && keyword != "property" &&
+            !keyword.empty())
+      return "an unknown PLY header line '" + line.substr(0, 40) + "'";
+  }
+  return "a PLY header without end_header";
+}
+
 /// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
 inline void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
 {
@@ -174,6 +199,11 @@ inline Input_mesh read_input_mesh(const std::string& path)
     throw std::runtime_error(path + ": unknown extension '" + extension + "' (OFF, OBJ, PLY or STL)");
   if(std::ifstream probe{path}; !probe || probe.peek() == std::ifstream::traits_type::eof())
     throw std::runtime_error(path + (probe ? ": the file is empty" : ": cannot open it"));
+  if(extension == ".ply") {
+    std::ifstream header(path, std::ios::binary);
+    if(const std::string problem = ply_header_problem(header); !problem.empty())
+      throw std::runtime_error(path + ": cannot read it as ply (" + problem + ")");
+  }
   Input_mesh in;
   bool read = false;
   {

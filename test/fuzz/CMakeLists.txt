@@ -5,5 +5,7 @@ endif()
 add_executable(fuzz_segmentation fuzz_segmentation.cpp)
 target_include_directories(fuzz_segmentation PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(fuzz_segmentation PRIVATE CGAL_ext::CGAL_ext)
-target_compile_options(fuzz_segmentation PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -g -O1)
+# float-cast-overflow stays recoverable for test/ubsan_suppressions.txt (a CGAL defect).
+target_compile_options(fuzz_segmentation PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
+                       -fsanitize-recover=float-cast-overflow -g -O1)
 target_link_options(fuzz_segmentation PRIVATE -fsanitize=fuzzer,address,undefined)

@@ -26,7 +26,12 @@ bool read_soup(const std::string& bytes, tools::Input_mesh& in)
   std::istringstream is(bytes);
   tools::Silenced_cerr quiet;
   const auto np = CGAL::parameters::verbose(false);
-  if(starts_with(bytes, "ply")) return CGAL::IO::read_PLY(is, in.points, in.polygons, np);
+  if(starts_with(bytes, "ply")) {
+    if(!tools::ply_header_problem(is).empty()) return false; // as the tool refuses it
+    is.clear();
+    is.seekg(0);
+    return CGAL::IO::read_PLY(is, in.points, in.polygons, np);
+  }
   if(bytes.find("OFF") < 8) return CGAL::IO::read_OFF(is, in.points, in.polygons, np);
   if(starts_with(bytes, "solid") || (!bytes.empty() && bytes[0] == '\0'))
     return CGAL::IO::read_STL(is, in.points, in.polygons, np);
