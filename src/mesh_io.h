@@ -19,6 +19,7 @@
 #include <map>
 #include <sstream>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -167,6 +168,46 @@ inline std::string ply_header_problem(std::istream& is)
   return "a PLY header without end_header";
 }
 
+/// An empty string when the element counts a header announces fit in `size` bytes (every vertex
+/// and face takes at least 2), else the reason. CGAL's readers allocate what the header
+/// announces before reading, so a short file announcing 4e9 vertices would exhaust the memory.
+inline std::string announced_counts_problem(std::istream& is, const std::string& format, std::uintmax_t size)
+{
+  std::uintmax_t announced = 0;
+  std::string line;
+  if(format == "off") {
+    // "[ST][C][N][4][n]OFF [counts]" then the counts, comments (#) allowed between.
+    std::string tokens;
+    for(int lines = 0; lines < 100 && std::getline(is, line); ++lines) {
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos) line.erase(hash);
+      tokens += ' ' + line;
+      std::istringstream words(tokens);
+      std::string keyword;
+      long double nv = -1, nf = -1;
+      if(words >> keyword && keyword.find("OFF") != std::string::npos && (words >> nv >> nf)) {
+        if(nv < 0 || nf < 0) return "negative vertex or face count";
+        announced = static_cast<std::uintmax_t>((std::min)(nv + nf, 1e18L));
+        break;
+      }
+    }
+  } else if(format == "ply") {
+    while(std::getline(is, line) && line.rfind("end_header", 0) != 0) {
+      std::istringstream words(line);
+      std::string keyword, name;
+      long double count = 0;
+      if(words >> keyword && keyword == "element" && words >> name >> count) {
+        if(count < 0) return "a negative element count";
+        announced += static_cast<std::uintmax_t>((std::min)(count, 1e18L));
+      }
+    }
+  }
+  if(announced > size / 2)
+    return "the header announces " + std::to_string(announced) + " elements, more than a file of " +
+           std::to_string(size) + " bytes can hold (truncated?)";
+  return "";
+}
+
 /// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
 inline void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
 {
@@ -199,17 +240,26 @@ inline Input_mesh read_input_mesh(const std::string& path)
     throw std::runtime_error(path + ": unknown extension '" + extension + "' (OFF, OBJ, PLY or STL)");
   if(std::ifstream probe{path}; !probe || probe.peek() == std::ifstream::traits_type::eof())
     throw std::runtime_error(path + (probe ? ": the file is empty" : ": cannot open it"));
-  if(extension == ".ply") {
+  const std::string format = extension.substr(1);
+  if(format == "ply") {
     std::ifstream header(path, std::ios::binary);
     if(const std::string problem = ply_header_problem(header); !problem.empty())
       throw std::runtime_error(path + ": cannot read it as ply (" + problem + ")");
   }
+  {
+    std::ifstream header(path, std::ios::binary);
+    if(const std::string problem = announced_counts_problem(header, format, fs::file_size(path, ec)); !problem.empty())
+      throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
+  }
   Input_mesh in;
   bool read = false;
-  {
+  try {
     // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
     Silenced_cerr quiet;
     read = CGAL::IO::read_polygon_soup(path, in.points, in.polygons, CGAL::parameters::verbose(false));
+  } catch(const std::exception&) {
+    // CGAL's OFF reader sizes a face by its vertex count unchecked: "-2" throws length_error.
+    read = false;
   }
   if(!read)
     throw std::runtime_error(path + ": cannot read it as " + extension.substr(1) +

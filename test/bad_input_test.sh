@@ -57,6 +57,14 @@ off truncated.off "OFF\n$cube_points$(printf '%b' "$cube_faces" | head -5 | sed 
 run "truncated off" 1 "cannot read it as off" "$tool" $out "$work/truncated.off"
 off truncated_points.off "OFF\n8 12 0\n0 0 0\n1 0"
 run "truncated in the points" 1 "cannot read it as off" "$tool" $out "$work/truncated_points.off"
+off huge_counts.off "OFF\n4000000000 1 0\n0 0 0\n"
+run "header announcing 4e9 vertices" 1 "the header announces 4000000001 elements, more than a file of 25 bytes" "$tool" $out "$work/huge_counts.off"
+off huge_counts.ply "ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty float x\nproperty float y\nproperty float z\nend_header\n0 0 0\n"
+run "PLY announcing 3e9 vertices" 1 "the header announces 3000000000 elements" "$tool" $out "$work/huge_counts.ply"
+off property_first.ply "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"
+run "PLY property before any element" 1 "a PLY property before any element" "$tool" $out "$work/property_first.ply"
+off negative_face_size.off "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-2 0 1\n"
+run "negative face size" 1 "cannot read it as off" "$tool" $out "$work/negative_face_size.off"
 expect "no output after unreadable input" test ! -e "$work/x.seg" -a ! -e "$work/x.sig" -a ! -e "$work/x.ply"
 
 # Invalid geometry.

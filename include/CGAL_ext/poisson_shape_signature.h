@@ -127,7 +127,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   r.statistics.solver_relative_residual = r.solution.relative_residual;
   r.statistics.max_potential = r.solution.max_potential;
   report("solve: ", r.solution.iterations, " iterations, relative residual ", r.solution.relative_residual,
-         ", max U ", r.solution.max_potential, " (grid units), estimate ", gigabytes(r.statistics.estimated_bytes), ", ",
+         ", max U ", r.solution.max_potential, " (grid units), memory estimate ", r.statistics.estimated_bytes / 1e6, " MB, ",
          r.statistics.seconds_solve, " s");
 
   start = std::chrono::steady_clock::now();

@@ -21,21 +21,31 @@ namespace {
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
+// Reads as the tool does (tools::read_input_mesh): the same header checks first, and an
+// exception from CGAL's reader taken as a refusal.
 bool read_soup(const std::string& bytes, tools::Input_mesh& in)
 {
+  const std::string format = starts_with(bytes, "ply")                                        ? "ply"
+                             : bytes.find("OFF") < 8                                          ? "off"
+                             : starts_with(bytes, "solid") || (!bytes.empty() && bytes[0] == '\0') ? "stl"
+                                                                                              : "obj";
   std::istringstream is(bytes);
+  if(format == "ply" && !tools::ply_header_problem(is).empty()) return false;
+  is.clear();
+  is.seekg(0);
+  if(!tools::announced_counts_problem(is, format, bytes.size()).empty()) return false;
+  is.clear();
+  is.seekg(0);
   tools::Silenced_cerr quiet;
   const auto np = CGAL::parameters::verbose(false);
-  if(starts_with(bytes, "ply")) {
-    if(!tools::ply_header_problem(is).empty()) return false; // as the tool refuses it
-    is.clear();
-    is.seekg(0);
-    return CGAL::IO::read_PLY(is, in.points, in.polygons, np);
+  try {
+    if(format == "ply") return CGAL::IO::read_PLY(is, in.points, in.polygons, np);
+    if(format == "off") return CGAL::IO::read_OFF(is, in.points, in.polygons, np);
+    if(format == "stl") return CGAL::IO::read_STL(is, in.points, in.polygons, np);
+    return CGAL::IO::read_OBJ(is, in.points, in.polygons, np);
+  } catch(const std::exception&) {
+    return false;
   }
-  if(bytes.find("OFF") < 8) return CGAL::IO::read_OFF(is, in.points, in.polygons, np);
-  if(starts_with(bytes, "solid") || (!bytes.empty() && bytes[0] == '\0'))
-    return CGAL::IO::read_STL(is, in.points, in.polygons, np);
-  return CGAL::IO::read_OBJ(is, in.points, in.polygons, np);
 }
 
 } // namespace
