@@ -188,6 +188,28 @@ inline std::string announced_counts_problem(std::istream& is, const std::string&
       if(words >> keyword && keyword.find("OFF") != std::string::npos && (words >> nv >> nf)) {
         if(nv < 0 || nf < 0) return "negative vertex or face count";
         announced = static_cast<std::uintmax_t>((std::min)(nv + nf, 1e18L));
+        if(announced > size / 2 || keyword.find("BINARY") != std::string::npos) break;
+        // ASCII: CGAL also sizes each face by its count before reading it; check them.
+        std::string rest;
+        std::getline(words, rest);
+        if(rest.find("BINARY") != std::string::npos) break;
+        std::uintmax_t vertex_lines = 0;
+        while(vertex_lines < static_cast<std::uintmax_t>(nv) && std::getline(is, line)) {
+          const std::size_t first = line.find_first_not_of(" \t\r");
+          if(first != std::string::npos && line[first] != '#') ++vertex_lines;
+        }
+        for(std::uintmax_t f = 0; f < static_cast<std::uintmax_t>(nf) && std::getline(is, line);) {
+          std::istringstream face(line);
+          long double count = 0;
+          const std::size_t first = line.find_first_not_of(" \t\r");
+          if(first == std::string::npos || line[first] == '#') continue;
+          if(face >> count && (count < 0 || count > static_cast<long double>(size))) {
+            std::ostringstream reason;
+            reason << "face " << f << " announces " << count << " vertices";
+            return reason.str();
+          }
+          ++f;
+        }
         break;
       }
     }
