@@ -458,7 +458,7 @@ Mesh_result process_mesh(const Options& o)
       << ", \"dual_graph\": " << stats.seconds_dual_graph << ", \"decomposition\": " << stats.seconds_decomposition
       << ", \"refinement\": " << stats.seconds_refinement;
     if(o.method == "sdf") j << ", \"sdf_values\": " << seconds_sdf_values << ", \"sdf_segmentation\": " << seconds_sdf;
-    j << ", \"write\": " << seconds_write << "}";
+    j << ", \"write\": " << seconds_write << "}}";
     result.json = j.str();
   }
   std::ostringstream t;

@@ -30,6 +30,11 @@ for m in torso5 tetra cube; do
 done
 expect "no output for the bad mesh" test ! -e "$work/batch/broken.seg"
 expect "no temporary files" test -z "$(find "$work/batch" -name '*.tmp~')"
+# Every line one complete JSON object: braces balance and close at its end.
+balanced() { awk '{ o = gsub(/{/, "{"); c = gsub(/}/, "}"); if (o != c || $0 !~ /}$/) bad = 1 } END { exit bad }' "$1"; }
+expect "summary: well-formed objects" balanced "$work/batch/summary.jsonl"
+"$tool" --json "$work/meshes/cube.off" >"$work/single.json" 2>/dev/null
+expect "single mesh --json: a well-formed object" balanced "$work/single.json"
 expect "summary: one line per mesh" test "$(wc -l <"$work/batch/summary.jsonl")" -eq 4
 expect "summary: input order (sorted folder)" test "$(grep -o '"mesh": "[^"]*' "$work/batch/summary.jsonl" | sed 's|.*/||' | tr '\n' ' ')" = "broken.off cube.off tetra.off torso5.ply "
 expect "summary: the bad mesh's status and reason" grep -q '"mesh": ".*broken.off", "status": "error", "error": ".*cannot read it as off' "$work/batch/summary.jsonl"
