@@ -146,21 +146,34 @@ inline std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, 
 
 /// An empty string when the PLY header in `is` is well formed enough for CGAL's reader, else
 /// the reason. CGAL 5.5's PLY reader indexes past its element list on a `property` line that
-/// comes before any `element` line (found by the fuzzer), so such headers never reach it.
+/// comes before any `element` line, and dereferences null on vertex coordinates that are not
+/// float or double (both found by the fuzzer), so such headers never reach it.
 /// Reads the header only; the caller rewinds the stream.
 inline std::string ply_header_problem(std::istream& is)
 {
   std::string line;
   if(!std::getline(is, line) || line.rfind("ply", 0) != 0) return "not a PLY file";
   bool element = false;
+  std::string element_name;
   for(std::size_t n = 0; std::getline(is, line); ++n) {
     if(n > 10000) return "a PLY header of more than 10000 lines";
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     if(keyword == "end_header") return "";
-    if(keyword == "element") element = true;
-    else if(keyword == "property" && !element) return "a PLY property before any element";
+    if(keyword == "element") {
+      element = true;
+      words >> element_name;
+    } else if(keyword == "property" && !element)
+      return "a PLY property before any element";
+    else if(keyword == "property" && element_name == "vertex") {
+      // CGAL 5.5 reads coordinates as float or double only: another type is a null dereference.
+      std::string type, name;
+      words >> type >> name;
+      if((name == "x" || name == "y" || name == "z") && type != "float" && type != "double" && type != "float32" &&
+         type != "float64")
+        return "vertex coordinate " + name + " of type " + type + " (CGAL reads float or double)";
+    }
     else if(keyword != "format" && keyword != "comment" && keyword != "obj_info" && keyword != "property" &&
             !keyword.empty())
       return "an unknown PLY header line '" + line.substr(0, 40) + "'";

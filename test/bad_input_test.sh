@@ -63,6 +63,8 @@ off huge_counts.ply "ply\nformat ascii 1.0\nelement vertex 3000000000\nproperty 
 run "PLY announcing 3e9 vertices" 1 "the header announces 3000000000 elements" "$tool" $out "$work/huge_counts.ply"
 off property_first.ply "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"
 run "PLY property before any element" 1 "a PLY property before any element" "$tool" $out "$work/property_first.ply"
+off uchar_coordinates.ply "ply\nformat ascii 1.0\nelement vertex 3\nproperty uchar x\nproperty float y\nproperty float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"
+run "PLY coordinates of type uchar" 1 "vertex coordinate x of type uchar" "$tool" $out "$work/uchar_coordinates.ply"
 off negative_face_size.off "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-2 0 1\n"
 run "negative face size" 1 "cannot read it as off" "$tool" $out "$work/negative_face_size.off"
 expect "no output after unreadable input" test ! -e "$work/x.seg" -a ! -e "$work/x.sig" -a ! -e "$work/x.ply"
