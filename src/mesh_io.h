@@ -21,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -243,6 +244,87 @@ inline std::string announced_counts_problem(std::istream& is, const std::string&
   return "";
 }
 
+/// Reads an ASCII OFF file ([ST][C][N][4]OFF, comments, colours and normals ignored) into a
+/// polygon soup; returns the reason on malformed input, "binary" for OFF BINARY (left to CGAL).
+/// Our own reader because CGAL 5.5's OFF scanner, fed mutated files, reads past a colour
+/// buffer, sizes a face by an unchecked count and converts negative indices out of range (all
+/// found by the fuzzer).
+inline std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
+                                  std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
+{
+  std::string line;
+  std::size_t line_number = 0;
+  // The next line with content, its comment removed, split into words.
+  auto next_words = [&](std::vector<std::string>& words) {
+    while(std::getline(is, line)) {
+      ++line_number;
+      const std::size_t hash = line.find('#');
+      if(hash != std::string::npos) line.erase(hash);
+      std::istringstream in(line);
+      words.clear();
+      for(std::string w; in >> w;) words.push_back(w);
+      if(!words.empty()) return true;
+    }
+    return false;
+  };
+  auto number = [](const std::string& w, double& x) {
+    char* end = nullptr;
+    x = std::strtod(w.c_str(), &end);
+    return end == w.c_str() + w.size();
+  };
+  auto count = [](const std::string& w, std::uintmax_t& n) {
+    if(w.empty() || w.size() > 18 || w.find_first_not_of("0123456789") != std::string::npos) return false;
+    n = std::stoull(w);
+    return true;
+  };
+  std::vector<std::string> words;
+  if(!next_words(words)) return "the file is empty";
+  const std::string keyword = words[0];
+  const std::size_t off = keyword.rfind("OFF");
+  if(off == std::string::npos || off + 3 != keyword.size() ||
+     keyword.substr(0, off).find_first_not_of("STCN4") != std::string::npos)
+    return "not an OFF file (no OFF keyword)";
+  const bool homogeneous = keyword.substr(0, off).find('4') != std::string::npos;
+  words.erase(words.begin());
+  if(!words.empty() && words[0] == "BINARY") return "binary";
+  if(words.empty() && !next_words(words)) return "truncated: no vertex and face counts";
+  std::uintmax_t nv = 0, nf = 0;
+  if(words.size() < 2 || !count(words[0], nv) || !count(words[1], nf))
+    return "line " + std::to_string(line_number) + ": not the vertex and face counts";
+  if(nv + nf > size / 2)
+    return "the header announces " + std::to_string(nv + nf) + " elements, more than a file of " +
+           std::to_string(size) + " bytes can hold (truncated?)";
+  points.clear();
+  polygons.clear();
+  points.reserve(static_cast<std::size_t>(nv));
+  polygons.reserve(static_cast<std::size_t>(nf));
+  for(std::uintmax_t v = 0; v < nv; ++v) {
+    if(!next_words(words)) return "truncated: " + std::to_string(v) + " of " + std::to_string(nv) + " vertices";
+    double c[4] = {0, 0, 0, 1};
+    const std::size_t needed = homogeneous ? 4 : 3;
+    if(words.size() < needed) return "line " + std::to_string(line_number) + ": a vertex needs " + std::to_string(needed) + " coordinates";
+    for(std::size_t i = 0; i < needed; ++i)
+      if(!number(words[i], c[i])) return "line " + std::to_string(line_number) + ": '" + words[i].substr(0, 20) + "' is not a number";
+    points.emplace_back(c[0] / c[3], c[1] / c[3], c[2] / c[3]);
+  }
+  for(std::uintmax_t f = 0; f < nf; ++f) {
+    if(!next_words(words)) return "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces";
+    std::uintmax_t n = 0;
+    if(!count(words[0], n) || n + 1 > words.size())
+      return "line " + std::to_string(line_number) + ": '" + words[0].substr(0, 20) + "' is not the vertex count of the face that follows";
+    std::vector<std::size_t> face(static_cast<std::size_t>(n));
+    for(std::size_t i = 0; i < face.size(); ++i) {
+      std::uintmax_t id = 0;
+      if(!count(words[i + 1], id)) return "line " + std::to_string(line_number) + ": '" + words[i + 1].substr(0, 20) + "' is not a vertex index";
+      if(id >= nv)
+        return "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + " of " + std::to_string(nv);
+      face[i] = static_cast<std::size_t>(id);
+    }
+    polygons.push_back(std::move(face));
+  }
+  return "";
+}
+
 /// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
 inline void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
 {
@@ -288,7 +370,13 @@ inline Input_mesh read_input_mesh(const std::string& path)
   }
   Input_mesh in;
   bool read = false;
-  try {
+  if(format == "off") {
+    std::ifstream file(path, std::ios::binary);
+    const std::string problem = read_ascii_off(file, in.points, in.polygons, fs::file_size(path, ec));
+    if(problem.empty()) read = true;
+    else if(problem != "binary") throw std::runtime_error(path + ": cannot read it as off (" + problem + ")");
+  }
+  if(!read) try {
     // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
     Silenced_cerr quiet;
     read = CGAL::IO::read_polygon_soup(path, in.points, in.polygons, CGAL::parameters::verbose(false));

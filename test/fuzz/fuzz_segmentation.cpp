@@ -36,6 +36,12 @@ bool read_soup(const std::string& bytes, tools::Input_mesh& in)
   if(!tools::announced_counts_problem(is, format, bytes.size()).empty()) return false;
   is.clear();
   is.seekg(0);
+  if(format == "off") {
+    const std::string problem = tools::read_ascii_off(is, in.points, in.polygons, bytes.size());
+    if(problem != "binary") return problem.empty();
+    is.clear();
+    is.seekg(0);
+  }
   tools::Silenced_cerr quiet;
   const auto np = CGAL::parameters::verbose(false);
   try {
