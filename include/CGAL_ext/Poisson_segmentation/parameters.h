@@ -198,7 +198,8 @@ constexpr Poisson_solver poisson_solver = Poisson_solver::MULTIGRID;
 constexpr double solver_tolerance = 1e-6;
 /// k of the paper's k-ring maximum (Eq. 6).
 constexpr int signature_ring = 2;
-/// Grids with more voxels are refused up front (about 9 bytes per voxel plus ~120 per inside voxel).
+/// Grids with more voxels are refused up front (see also `memory_limit`: about 14 bytes per voxel
+/// plus 300 per inside voxel).
 constexpr double maximum_voxels = 1.2e9;
 /// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
 /// refuses them with `Invalid_input_error`.
