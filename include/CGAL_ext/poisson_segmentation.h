@@ -6,6 +6,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_H
 
 #include <CGAL_ext/Poisson_segmentation/boundary_refinement.h>
+#include <CGAL_ext/Poisson_segmentation/core_face.h>
 #include <CGAL_ext/Poisson_segmentation/dual_graph.h>
 #include <CGAL_ext/Poisson_segmentation/gorelick_decomposition.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
@@ -55,6 +56,58 @@ void store_signature(SignatureMap map, const TriangleMesh& tm, const FaceIndexMa
 {
   for(auto f : faces(tm)) put(map, f, w[static_cast<std::size_t>(get(fim, f))]);
 }
+// One connected component as a problem of its own: faces and vertices renumbered in their
+// order, the dual graph's edges kept in their order.
+struct Component_problem
+{
+  Dual_graph dual;
+  Mesh_geometry geometry;
+  std::vector<double> signature;
+};
+
+// `faces` ascending; `local_face` (size n, all n) and `local_vertex` (size of the points) are
+// scratch maps, left as they were found.
+inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const std::vector<double>& signature,
+                              const std::vector<std::size_t>& faces, std::vector<std::size_t>& local_face,
+                              std::vector<std::size_t>& local_vertex, Component_problem& p)
+{
+  const std::size_t m = faces.size(), none = local_face.size();
+  for(std::size_t i = 0; i < m; ++i) local_face[faces[i]] = i;
+  p.geometry = Mesh_geometry();
+  p.geometry.faces.resize(m);
+  p.signature.resize(m);
+  p.dual.centroid.resize(m);
+  p.dual.normal.resize(m);
+  p.dual.area.resize(m);
+  std::vector<std::size_t> used;
+  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  std::vector<Dual_edge> props;
+  for(std::size_t i = 0; i < m; ++i) {
+    const std::size_t f = faces[i];
+    for(std::size_t v : g.faces[f]) {
+      if(local_vertex[v] == 0) {
+        used.push_back(v);
+        p.geometry.points.push_back(g.points[v]);
+        local_vertex[v] = p.geometry.points.size(); // 1-based: 0 is "not seen"
+      }
+      p.geometry.faces[i].push_back(local_vertex[v] - 1);
+    }
+    p.signature[i] = signature[f];
+    p.dual.centroid[i] = d.centroid[f];
+    p.dual.normal[i] = d.normal[f];
+    p.dual.area[i] = d.area[f];
+    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
+      if(local_face[h] == none) return;
+      ends.emplace_back(i, local_face[h]);
+      props.push_back(e);
+    });
+  }
+  p.dual.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m);
+  p.geometry.number_of_vertices = p.geometry.points.size();
+  for(std::size_t v : used) local_vertex[v] = 0;
+  for(std::size_t f : faces) local_face[f] = none;
+}
+
 inline std::vector<Decomposition_step>* decomposition_log_target(CGAL::internal_np::Param_not_found) { return nullptr; }
 inline std::vector<Decomposition_step>* decomposition_log_target(std::vector<Decomposition_step>* log) { return log; }
 
@@ -250,23 +303,46 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return component_size[a] > component_size[b]; });
 
+  // Several components: each is segmented as its own problem (its faces renumbered in their
+  // order, so ties resolve as on the whole mesh) and costs in proportion to its size, not the
+  // mesh's: a scan in hundreds of pieces stays linear. One component uses the whole mesh's.
+  std::vector<std::vector<std::size_t>> faces_of(components);
+  for(std::size_t f = 0; f < n; ++f)
+    if(component[f] >= 0) faces_of[static_cast<std::size_t>(component[f])].push_back(f);
+  const bool use_regions =
+      method == Segmentation_method::RECURSIVE_POISSON && core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
+  const Voxel_regions regions = use_regions ? voxel_regions(r.grid, r.solution.potential) : Voxel_regions();
+  std::vector<std::size_t> local_face(components > 1 ? n : 0, n), local_vertex(components > 1 ? r.geometry.points.size() : 0);
+  internal::Component_problem sub;
+
   std::vector<int> global(n, -1), local;
   std::size_t next_label = 0;
   for(std::size_t c : order) {
-    std::vector<char> mask(n, 0);
-    for(std::size_t f = 0; f < n; ++f) mask[f] = component[f] == static_cast<int>(c);
+    const bool whole = components == 1;
+    if(!whole) internal::extract_component(dual, r.geometry, r.face_signature, faces_of[c], local_face, local_vertex, sub);
+    const Dual_graph& cd = whole ? dual : sub.dual;
+    const internal::Mesh_geometry& cg = whole ? r.geometry : sub.geometry;
+    const std::vector<double>& cw = whole ? r.face_signature : sub.signature;
+    std::vector<char> mask(cd.number_of_faces(), whole ? 0 : 1);
+    if(whole)
+      for(std::size_t f : faces_of[c]) mask[f] = 1;
+    auto global_face = [&](std::size_t f) { return whole ? f : faces_of[c][f]; };
     const std::size_t min_faces = static_cast<std::size_t>(std::ceil(min_part_size * component_size[c]));
 
     start = std::chrono::steady_clock::now();
     if(method == Segmentation_method::GORELICK)
-      gorelick_decomposition(dual, r.face_signature, mask, gorelick_fraction, local);
+      gorelick_decomposition(cd, cw, mask, gorelick_fraction, local);
     else {
       std::vector<Decomposition_step> component_log;
-      dp.core_face = core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-                         ? deepest_voxel_core_face(dual, r.geometry, r.grid, r.solution.potential, ring, r.face_signature, mask)
-                         : max_signature_face(r.face_signature, mask);
-      recursive_decomposition(dual, r.face_signature, mask, dp, local, &component_log);
+      dp.core_face = use_regions ? deepest_voxel_core_face(cd, cg, r.grid, r.solution.potential, regions, ring, cw, mask)
+                                 : max_signature_face(cw, mask);
+      recursive_decomposition(cd, cw, mask, dp, local, &component_log);
       stats.decomposition_steps += component_log.size();
+      for(Decomposition_step& step : component_log) {
+        step.core_face = global_face(step.core_face);
+        step.far_face = global_face(step.far_face);
+        step.peak_face = global_face(step.peak_face);
+      }
       if(report.on()) {
         std::ostringstream cuts;
         cuts.precision(3);
@@ -281,21 +357,21 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
       }
       if(log) log->insert(log->end(), component_log.begin(), component_log.end());
     }
-    std::size_t k = merge_small_parts(dual, local, min_faces);
+    std::size_t k = merge_small_parts(cd, local, min_faces);
     stats.seconds_decomposition += internal::seconds_since(start);
 
     start = std::chrono::steady_clock::now();
     if(refine && k > 1) {
-      for(int part = 1; part < static_cast<int>(k); ++part) stats.refinements.push_back(refine_part_boundary(dual, local, part, rp));
-      keep_parts_connected(dual, local);
-      k = merge_small_parts(dual, local, min_faces);
+      for(int part = 1; part < static_cast<int>(k); ++part) stats.refinements.push_back(refine_part_boundary(cd, local, part, rp));
+      keep_parts_connected(cd, local);
+      k = merge_small_parts(cd, local, min_faces);
     }
     stats.seconds_refinement += internal::seconds_since(start);
     if(refine && k > 1) report("refinement of component ", stats.main_part_labels.size(), ": ", k, " parts after merging");
 
     stats.main_part_labels.push_back(next_label);
-    for(std::size_t f = 0; f < n; ++f)
-      if(mask[f]) global[f] = static_cast<int>(next_label) + local[f];
+    for(std::size_t f = 0; f < cd.number_of_faces(); ++f)
+      if(mask[f]) global[global_face(f)] = static_cast<int>(next_label) + local[f];
     next_label += k;
   }
   // Faces without geometry (fewer than 3 vertices) join label 0.

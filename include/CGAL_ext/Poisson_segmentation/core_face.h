@@ -27,12 +27,57 @@ inline std::size_t max_signature_face(const std::vector<double>& signature, cons
   return core;
 }
 
+/// The 6-connected regions of the inside voxels, each with its deepest voxel (maximum of U):
+/// computed once, so that the core faces of many components cost nothing per voxel.
+struct Voxel_regions
+{
+  std::vector<int> region;          ///< per voxel, -1 outside
+  std::vector<std::size_t> deepest; ///< per region, its voxel of maximum U (the lowest index on ties)
+};
+
+inline Voxel_regions voxel_regions(const Voxel_grid& grid, const std::vector<double>& potential)
+{
+  Voxel_regions r;
+  r.region.assign(grid.number_of_voxels(), -1);
+  const std::size_t nx = static_cast<std::size_t>(grid.size(0)), nxy = nx * static_cast<std::size_t>(grid.size(1));
+  const std::size_t step[3] = {1, nx, nxy};
+  std::vector<std::size_t> stack;
+  for(std::size_t start = 0; start < grid.number_of_voxels(); ++start) {
+    if(!grid.is_inside(start) || r.region[start] >= 0) continue;
+    const int id = static_cast<int>(r.deepest.size());
+    std::size_t deepest = start;
+    r.region[start] = id;
+    stack.assign(1, start);
+    while(!stack.empty()) {
+      const std::size_t x = stack.back();
+      stack.pop_back();
+      if(potential[x] > potential[deepest] || (potential[x] == potential[deepest] && x < deepest)) deepest = x;
+      const std::size_t coord[3] = {x % nx, (x / nx) % static_cast<std::size_t>(grid.size(1)), x / nxy};
+      for(int a = 0; a < 3; ++a) {
+        // Inside voxels never touch the grid's border (it has a margin), but stay safe.
+        if(coord[a] > 0 && grid.is_inside(x - step[a]) && r.region[x - step[a]] < 0) {
+          r.region[x - step[a]] = id;
+          stack.push_back(x - step[a]);
+        }
+        if(coord[a] + 1 < static_cast<std::size_t>(grid.size(a)) && grid.is_inside(x + step[a]) &&
+           r.region[x + step[a]] < 0) {
+          r.region[x + step[a]] = id;
+          stack.push_back(x + step[a]);
+        }
+      }
+    }
+    r.deepest.push_back(deepest);
+  }
+  return r;
+}
+
 /// The face of the component nearest (by centroid) to the deepest inside voxel of the voxel
-/// component that the component's maximum-signature face reads its signature from. Falls back
+/// region that the component's maximum-signature face reads its signature from. Falls back
 /// to the maximum-signature face when no inside voxel is in reach.
 inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::Mesh_geometry& geometry,
-                                           const Voxel_grid& grid, const std::vector<double>& potential, int ring,
-                                           const std::vector<double>& signature, const std::vector<char>& in_component)
+                                           const Voxel_grid& grid, const std::vector<double>& potential,
+                                           const Voxel_regions& regions, int ring, const std::vector<double>& signature,
+                                           const std::vector<char>& in_component)
 {
   const std::size_t fallback = max_signature_face(signature, in_component);
   if(fallback == signature.size()) return fallback;
@@ -49,30 +94,8 @@ inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::
         }
   }
   if(seed == grid.number_of_voxels()) return fallback;
-  // The deepest voxel of the seed's 6-connected inside region.
-  std::vector<char> seen(grid.number_of_voxels(), 0);
-  std::vector<std::size_t> stack = {seed};
-  seen[seed] = 1;
-  std::size_t deepest = seed;
+  const std::size_t deepest = regions.deepest[static_cast<std::size_t>(regions.region[seed])];
   const std::size_t nx = static_cast<std::size_t>(grid.size(0)), nxy = nx * static_cast<std::size_t>(grid.size(1));
-  const std::size_t step[3] = {1, nx, nxy};
-  while(!stack.empty()) {
-    const std::size_t x = stack.back();
-    stack.pop_back();
-    if(potential[x] > potential[deepest]) deepest = x;
-    const std::size_t coord[3] = {x % nx, (x / nx) % static_cast<std::size_t>(grid.size(1)), x / nxy};
-    for(int a = 0; a < 3; ++a) {
-      // Inside voxels never touch the grid's border (it has a margin), but stay safe.
-      if(coord[a] > 0 && grid.is_inside(x - step[a]) && !seen[x - step[a]]) {
-        seen[x - step[a]] = 1;
-        stack.push_back(x - step[a]);
-      }
-      if(coord[a] + 1 < static_cast<std::size_t>(grid.size(a)) && grid.is_inside(x + step[a]) && !seen[x + step[a]]) {
-        seen[x + step[a]] = 1;
-        stack.push_back(x + step[a]);
-      }
-    }
-  }
   const std::array<double, 3> p = {{grid.centre(0, static_cast<int>(deepest % nx)),
                                     grid.centre(1, static_cast<int>((deepest / nx) % static_cast<std::size_t>(grid.size(1)))),
                                     grid.centre(2, static_cast<int>(deepest / nxy))}};
@@ -88,6 +111,15 @@ inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::
     }
   }
   return core;
+}
+
+/// The same, computing the voxel regions for this one call.
+inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::Mesh_geometry& geometry,
+                                           const Voxel_grid& grid, const std::vector<double>& potential, int ring,
+                                           const std::vector<double>& signature, const std::vector<char>& in_component)
+{
+  return deepest_voxel_core_face(d, geometry, grid, potential, voxel_regions(grid, potential), ring, signature,
+                                 in_component);
 }
 
 } // namespace CGAL_ext
