@@ -43,7 +43,7 @@ const char* const usage_text =
     "  --exit-threshold T    w_diff needed to cut a part (default 0.3; 0.4 with --strategy paper)\n"
     "  --min-part-size F     merge parts under this fraction of the faces (default 0.01)\n"
     "  --no-refine           skip the graph-cut boundary refinement\n"
-    "  --band B              refinement band half-width, times sqrt(part area) (default 0.3)\n"
+    "  --band B              refinement band half-width, times sqrt(part area) (default 0.45)\n"
     "  --seg FILE            write one 0-based label per line, in the input's face order\n"
     "\n"
     "signature:\n"
