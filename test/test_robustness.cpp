@@ -2,7 +2,7 @@
 // Awkward and bad input for the library: open meshes, orientation, overlapping shells, huge and
 // tiny coordinates, meshes with no volume or non-finite points, and the memory bound.
 
-#include "test_support.h"
+#include "segmentation_support.h"
 
 #include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
@@ -10,7 +10,6 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
-#include <chrono>
 #include <limits>
 #include <set>
 
@@ -18,18 +17,6 @@ using namespace test_support;
 namespace P = CGAL_ext::parameters;
 
 namespace {
-
-template <typename NP>
-std::vector<std::size_t> segment(const Mesh& m, const NP& np, std::size_t* parts = nullptr)
-{
-  Mesh copy = m;
-  auto labels = copy.add_property_map<Mesh::Face_index, std::size_t>("f:label", 0).first;
-  const std::size_t k = CGAL_ext::poisson_segmentation(copy, labels, np);
-  if(parts) *parts = k;
-  std::vector<std::size_t> result;
-  for(auto f : copy.faces()) result.push_back(labels[f]);
-  return result;
-}
 
 // The mesh without the faces around the vertex farthest along `direction` (their 2-ring): a
 // hole at a limb's tip. `kept` receives, per remaining face, its index in `m`.
@@ -204,11 +191,15 @@ TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
   } catch(const CGAL_ext::Invalid_input_error& e) {
     EXPECT_NE(std::string(e.what()).find("over the memory limit of 0.00 GB"), std::string::npos) << e.what();
   }
-  // 2048^3 voxels (8.6e9, about 120 GB): refused from the box alone, at once.
-  const auto start = std::chrono::steady_clock::now();
-  EXPECT_THROW(segment(m, P::voxel_resolution(2048) | P::maximum_voxels(1e12) | P::memory_limit(64e9)),
-               CGAL_ext::Invalid_input_error);
-  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 5.0);
+  // 2048^3 voxels (8.6e9, about 120 GB): refused from the box alone, before the grid exists
+  // (the refusal after voxelizing would name the inside voxels instead of the grid).
+  try {
+    segment(m, P::voxel_resolution(2048) | P::maximum_voxels(1e12) | P::memory_limit(64e9));
+    ADD_FAILURE() << "no refusal";
+  } catch(const CGAL_ext::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("a grid of 2048x2048x2048 voxels would need about"), std::string::npos)
+        << e.what();
+  }
   // The estimate is filled in and below the limit on an accepted run.
   const auto s = signature_statistics(m);
   EXPECT_GT(s.estimated_bytes, 14.0 * s.grid_size[0] * s.grid_size[1] * s.grid_size[2]);

@@ -3,7 +3,7 @@
 // sequences, generated shapes with known parts, invariance, determinism, refinement, and the
 // decisions the paper leaves open.
 
-#include "test_support.h"
+#include "segmentation_support.h"
 
 #include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
@@ -19,23 +19,6 @@ using namespace test_support;
 namespace P = CGAL_ext::parameters;
 
 namespace {
-
-template <typename NP>
-std::vector<std::size_t> segment(const Mesh& m, const NP& np, std::size_t* parts = nullptr)
-{
-  Mesh copy = m;
-  auto labels = copy.add_property_map<Mesh::Face_index, std::size_t>("f:label", 0).first;
-  const std::size_t k = CGAL_ext::poisson_segmentation(copy, labels, np);
-  if(parts) *parts = k;
-  std::vector<std::size_t> result;
-  for(auto f : copy.faces()) result.push_back(labels[f]);
-  return result;
-}
-
-std::vector<std::size_t> segment(const Mesh& m, std::size_t* parts = nullptr)
-{
-  return segment(m, CGAL::parameters::default_values(), parts);
-}
 
 std::vector<std::size_t> known_labels(const CGAL_ext::Triangle_soup& soup)
 {
