@@ -5,7 +5,11 @@
 #define CGAL_EXT_SRC_MESH_IO_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/IO/OBJ.h>
+#include <CGAL/IO/OFF.h>
+#include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
+#include <CGAL/IO/io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -145,26 +149,37 @@ inline std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, 
   return triangles;
 }
 
-/// An empty string when the PLY header in `is` is well formed enough for CGAL's reader, else
-/// the reason. CGAL 5.5's PLY reader indexes past its element list on a `property` line that
-/// comes before any `element` line, and dereferences null on vertex coordinates that are not
-/// float or double (both found by the fuzzer), so such headers never reach it.
-/// Reads the header only; the caller rewinds the stream.
-inline std::string ply_header_problem(std::istream& is)
+/// An empty string when the PLY header in `is` is well formed enough for CGAL's reader and
+/// its element counts fit in `size` bytes (every element takes at least 2), else the reason.
+/// CGAL 5.5's PLY reader indexes past its element list on a `property` line that comes before
+/// any `element` line, dereferences null on vertex coordinates that are not float or double
+/// (both found by the fuzzer), and allocates what the header announces before reading, so such
+/// headers never reach it. Reads the header only; the caller rewinds the stream.
+inline std::string ply_header_problem(std::istream& is, std::uintmax_t size)
 {
   std::string line;
   if(!std::getline(is, line) || line.rfind("ply", 0) != 0) return "not a PLY file";
   bool element = false;
   std::string element_name;
+  std::uintmax_t announced = 0;
   for(std::size_t n = 0; std::getline(is, line); ++n) {
     if(n > 10000) return "a PLY header of more than 10000 lines";
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
-    if(keyword == "end_header") return "";
+    if(keyword == "end_header") {
+      if(announced > size / 2)
+        return "the header announces " + std::to_string(announced) + " elements, more than a file of " +
+               std::to_string(size) + " bytes can hold (truncated?)";
+      return "";
+    }
     if(keyword == "element") {
       element = true;
-      words >> element_name;
+      long double count = 0;
+      if(words >> element_name >> count) {
+        if(count < 0) return "a negative element count";
+        announced += static_cast<std::uintmax_t>((std::min)(count, 1e18L));
+      }
     } else if(keyword == "property" && !element)
       return "a PLY property before any element";
     else if(keyword == "property" && element_name == "vertex") {
@@ -174,74 +189,11 @@ inline std::string ply_header_problem(std::istream& is)
       if((name == "x" || name == "y" || name == "z") && type != "float" && type != "double" && type != "float32" &&
          type != "float64")
         return "vertex coordinate " + name + " of type " + type + " (CGAL reads float or double)";
-    }
-    else if(keyword != "format" && keyword != "comment" && keyword != "obj_info" && keyword != "property" &&
-            !keyword.empty())
+    } else if(keyword != "format" && keyword != "comment" && keyword != "obj_info" && keyword != "property" &&
+              !keyword.empty())
       return "an unknown PLY header line '" + line.substr(0, 40) + "'";
   }
   return "a PLY header without end_header";
-}
-
-/// An empty string when the element counts a header announces fit in `size` bytes (every vertex
-/// and face takes at least 2), else the reason. CGAL's readers allocate what the header
-/// announces before reading, so a short file announcing 4e9 vertices would exhaust the memory.
-inline std::string announced_counts_problem(std::istream& is, const std::string& format, std::uintmax_t size)
-{
-  std::uintmax_t announced = 0;
-  std::string line;
-  if(format == "off") {
-    // "[ST][C][N][4][n]OFF [counts]" then the counts, comments (#) allowed between.
-    std::string tokens;
-    for(int lines = 0; lines < 100 && std::getline(is, line); ++lines) {
-      const std::size_t hash = line.find('#');
-      if(hash != std::string::npos) line.erase(hash);
-      tokens += ' ' + line;
-      std::istringstream words(tokens);
-      std::string keyword;
-      long double nv = -1, nf = -1;
-      if(words >> keyword && keyword.find("OFF") != std::string::npos && (words >> nv >> nf)) {
-        if(nv < 0 || nf < 0) return "negative vertex or face count";
-        announced = static_cast<std::uintmax_t>((std::min)(nv + nf, 1e18L));
-        if(announced > size / 2 || keyword.find("BINARY") != std::string::npos) break;
-        // ASCII: CGAL also sizes each face by its count before reading it; check them.
-        std::string rest;
-        std::getline(words, rest);
-        if(rest.find("BINARY") != std::string::npos) break;
-        std::uintmax_t vertex_lines = 0;
-        while(vertex_lines < static_cast<std::uintmax_t>(nv) && std::getline(is, line)) {
-          const std::size_t first = line.find_first_not_of(" \t\r");
-          if(first != std::string::npos && line[first] != '#') ++vertex_lines;
-        }
-        for(std::uintmax_t f = 0; f < static_cast<std::uintmax_t>(nf) && std::getline(is, line);) {
-          std::istringstream face(line);
-          long double count = 0;
-          const std::size_t first = line.find_first_not_of(" \t\r");
-          if(first == std::string::npos || line[first] == '#') continue;
-          if(face >> count && (count < 0 || count > static_cast<long double>(size))) {
-            std::ostringstream reason;
-            reason << "face " << f << " announces " << count << " vertices";
-            return reason.str();
-          }
-          ++f;
-        }
-        break;
-      }
-    }
-  } else if(format == "ply") {
-    while(std::getline(is, line) && line.rfind("end_header", 0) != 0) {
-      std::istringstream words(line);
-      std::string keyword, name;
-      long double count = 0;
-      if(words >> keyword && keyword == "element" && words >> name >> count) {
-        if(count < 0) return "a negative element count";
-        announced += static_cast<std::uintmax_t>((std::min)(count, 1e18L));
-      }
-    }
-  }
-  if(announced > size / 2)
-    return "the header announces " + std::to_string(announced) + " elements, more than a file of " +
-           std::to_string(size) + " bytes can hold (truncated?)";
-  return "";
 }
 
 /// Reads an ASCII OFF file ([ST][C][N][4]OFF, comments, colours and normals ignored) into a
@@ -311,7 +263,8 @@ inline std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
     if(!next_words(words)) return "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces";
     std::uintmax_t n = 0;
     if(!count(words[0], n) || n + 1 > words.size())
-      return "line " + std::to_string(line_number) + ": '" + words[0].substr(0, 20) + "' is not the vertex count of the face that follows";
+      return "face " + std::to_string(f) + " announces " + words[0].substr(0, 20) + " vertices (line " +
+             std::to_string(line_number) + ")";
     std::vector<std::size_t> face(static_cast<std::size_t>(n));
     for(std::size_t i = 0; i < face.size(); ++i) {
       std::uintmax_t id = 0;
@@ -323,6 +276,38 @@ inline std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
     polygons.push_back(std::move(face));
   }
   return "";
+}
+
+/// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
+/// opened in binary mode, into `in.points` and `in.polygons`; returns "" or the reason. ASCII OFF
+/// is read by `read_ascii_off()`, PLY headers are checked first, the rest is CGAL's readers.
+inline std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size, Input_mesh& in)
+{
+  if(format == "ply") {
+    if(const std::string problem = ply_header_problem(is, size); !problem.empty()) return problem;
+    is.clear();
+    is.seekg(0);
+  }
+  if(format == "off") {
+    const std::string problem = read_ascii_off(is, in.points, in.polygons, size);
+    if(problem != "binary") return problem;
+    is.clear();
+    is.seekg(0);
+  }
+  bool read = false;
+  try {
+    // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
+    Silenced_cerr quiet;
+    const auto np = CGAL::parameters::verbose(false);
+    CGAL::IO::set_mode(is, format == "obj" ? CGAL::IO::ASCII : CGAL::IO::BINARY);
+    if(format == "ply") read = CGAL::IO::read_PLY(is, in.points, in.polygons, np);
+    else if(format == "stl") read = CGAL::IO::read_STL(is, in.points, in.polygons, np);
+    else if(format == "off") read = CGAL::IO::read_OFF(is, in.points, in.polygons, np);
+    else read = CGAL::IO::read_OBJ(is, in.points, in.polygons, np);
+  } catch(const std::exception&) {
+    read = false; // CGAL's readers throw on some malformed input (length_error, bad_alloc)
+  }
+  return read ? "" : "truncated, a vertex index out of range, a number that is not one, or not a mesh";
 }
 
 /// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
@@ -358,35 +343,10 @@ inline Input_mesh read_input_mesh(const std::string& path)
   if(std::ifstream probe{path}; !probe || probe.peek() == std::ifstream::traits_type::eof())
     throw std::runtime_error(path + (probe ? ": the file is empty" : ": cannot open it"));
   const std::string format = extension.substr(1);
-  if(format == "ply") {
-    std::ifstream header(path, std::ios::binary);
-    if(const std::string problem = ply_header_problem(header); !problem.empty())
-      throw std::runtime_error(path + ": cannot read it as ply (" + problem + ")");
-  }
-  {
-    std::ifstream header(path, std::ios::binary);
-    if(const std::string problem = announced_counts_problem(header, format, fs::file_size(path, ec)); !problem.empty())
-      throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
-  }
   Input_mesh in;
-  bool read = false;
-  if(format == "off") {
-    std::ifstream file(path, std::ios::binary);
-    const std::string problem = read_ascii_off(file, in.points, in.polygons, fs::file_size(path, ec));
-    if(problem.empty()) read = true;
-    else if(problem != "binary") throw std::runtime_error(path + ": cannot read it as off (" + problem + ")");
-  }
-  if(!read) try {
-    // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
-    Silenced_cerr quiet;
-    read = CGAL::IO::read_polygon_soup(path, in.points, in.polygons, CGAL::parameters::verbose(false));
-  } catch(const std::exception&) {
-    // CGAL's OFF reader sizes a face by its vertex count unchecked: "-2" throws length_error.
-    read = false;
-  }
-  if(!read)
-    throw std::runtime_error(path + ": cannot read it as " + extension.substr(1) +
-                             " (truncated, a vertex index out of range, a number that is not one, or not a mesh)");
+  std::ifstream file(path, std::ios::binary);
+  if(const std::string problem = read_polygon_soup(file, format, fs::file_size(path, ec), in); !problem.empty())
+    throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
   std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
   build_mesh(in, triangles, path);
   return in;

@@ -7,11 +7,6 @@
 
 #include <CGAL_ext/poisson_segmentation.h>
 
-#include <CGAL/IO/OBJ.h>
-#include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
-#include <CGAL/IO/STL.h>
-
 #include <cstddef>
 #include <cstdint>
 #include <sstream>
@@ -21,8 +16,7 @@ namespace {
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
-// Reads as the tool does (tools::read_input_mesh): the same header checks first, and an
-// exception from CGAL's reader taken as a refusal.
+// The format as the first bytes tell it; then read exactly as the tool reads a file.
 bool read_soup(const std::string& bytes, tools::Input_mesh& in)
 {
   const std::string format = starts_with(bytes, "ply")                                        ? "ply"
@@ -30,28 +24,7 @@ bool read_soup(const std::string& bytes, tools::Input_mesh& in)
                              : starts_with(bytes, "solid") || (!bytes.empty() && bytes[0] == '\0') ? "stl"
                                                                                               : "obj";
   std::istringstream is(bytes);
-  if(format == "ply" && !tools::ply_header_problem(is).empty()) return false;
-  is.clear();
-  is.seekg(0);
-  if(!tools::announced_counts_problem(is, format, bytes.size()).empty()) return false;
-  is.clear();
-  is.seekg(0);
-  if(format == "off") {
-    const std::string problem = tools::read_ascii_off(is, in.points, in.polygons, bytes.size());
-    if(problem != "binary") return problem.empty();
-    is.clear();
-    is.seekg(0);
-  }
-  tools::Silenced_cerr quiet;
-  const auto np = CGAL::parameters::verbose(false);
-  try {
-    if(format == "ply") return CGAL::IO::read_PLY(is, in.points, in.polygons, np);
-    if(format == "off") return CGAL::IO::read_OFF(is, in.points, in.polygons, np);
-    if(format == "stl") return CGAL::IO::read_STL(is, in.points, in.polygons, np);
-    return CGAL::IO::read_OBJ(is, in.points, in.polygons, np);
-  } catch(const std::exception&) {
-    return false;
-  }
+  return tools::read_polygon_soup(is, format, bytes.size(), in).empty();
 }
 
 } // namespace
