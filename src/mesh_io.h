@@ -340,11 +340,11 @@ inline Input_mesh read_input_mesh(const std::string& path)
   for(char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   if(extension != ".off" && extension != ".obj" && extension != ".ply" && extension != ".stl")
     throw std::runtime_error(path + ": unknown extension '" + extension + "' (OFF, OBJ, PLY or STL)");
-  if(std::ifstream probe{path}; !probe || probe.peek() == std::ifstream::traits_type::eof())
-    throw std::runtime_error(path + (probe ? ": the file is empty" : ": cannot open it"));
   const std::string format = extension.substr(1);
   Input_mesh in;
   std::ifstream file(path, std::ios::binary);
+  if(!file || file.peek() == std::ifstream::traits_type::eof())
+    throw std::runtime_error(path + (file ? ": the file is empty" : ": cannot open it"));
   if(const std::string problem = read_polygon_soup(file, format, fs::file_size(path, ec), in); !problem.empty())
     throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
   std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
