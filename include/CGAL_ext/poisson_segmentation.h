@@ -103,7 +103,6 @@ inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const
     });
   }
   p.dual.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m);
-  p.geometry.number_of_vertices = p.geometry.points.size();
   for(std::size_t v : used) local_vertex[v] = 0;
   for(std::size_t f : faces) local_face[f] = none;
 }

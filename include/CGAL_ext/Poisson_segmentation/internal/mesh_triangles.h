@@ -32,7 +32,6 @@ struct Mesh_geometry
   std::vector<std::array<double, 3>> points;
   std::vector<std::vector<std::size_t>> faces;
   std::array<double, 3> lo = {{0, 0, 0}}, hi = {{0, 0, 0}};
-  std::size_t number_of_vertices = 0;                   // points before the hole centres
   std::size_t number_of_holes = 0;                      // border cycles
   std::size_t number_of_border_edges = 0;               // edges on one face only
   std::vector<std::array<std::size_t, 3>> hole_patches; // oriented as the faces around them
@@ -139,7 +138,6 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
     for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
       g.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
   }
-  g.number_of_vertices = g.points.size();
   close_holes(tm, vim, g);
   return g;
 }
