@@ -24,6 +24,12 @@ if(CGAL_EXT_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+if(CGAL_EXT_BUILD_FUZZERS)
+  # Coverage and sanitizers in everything the fuzz target links (the tools library's readers).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fsanitize-recover=float-cast-overflow -g -O1)
+endif()
+
 # CGAL's own CMake scripts otherwise override the build type.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL 5.5 REQUIRED)

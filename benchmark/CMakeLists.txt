@@ -4,4 +4,4 @@ target_link_libraries(bench_stages PRIVATE CGAL_ext::CGAL_ext benchmark::benchma
 target_compile_definitions(bench_stages PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
 
 add_executable(psb_benchmark psb_benchmark.cpp)
-target_link_libraries(psb_benchmark PRIVATE CGAL_ext::CGAL_ext Threads::Threads)
+target_link_libraries(psb_benchmark PRIVATE CGAL_ext_tools Threads::Threads)

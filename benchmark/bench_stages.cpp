@@ -4,7 +4,7 @@
 //
 //   bench_stages [--benchmark_filter=...]      (meshes from $MESH_DIR or the build's data/meshes)
 
-#include <CGAL_ext/Poisson_segmentation/face_signature.h>
+#include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
 
@@ -103,7 +103,7 @@ void signature(benchmark::State& state, std::string name)
   const auto s = CGAL_ext::solve_poisson(g);
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
   for(auto _ : state) {
-    const auto w = CGAL_ext::face_signature(geometry, CGAL_ext::vertex_signature(geometry.points, g, s.potential, 2));
+    const auto w = CGAL_ext::internal::face_signature(geometry, CGAL_ext::internal::vertex_signature(geometry.points, g, s.potential, 2));
     benchmark::DoNotOptimize(w.data());
   }
 }

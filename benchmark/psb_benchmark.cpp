@@ -5,16 +5,17 @@
 //
 //   psb_benchmark --psb DIR [options]          (psb_benchmark --help)
 
-#include "../src/mesh_io.h"
+#include <tools/input_mesh.h>
+#include <tools/output_files.h>
+#include <tools/per_face_files.h>
+#include <tools/sdf_segmentation.h>
+#include <tools/stopwatch.h>
 
-#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
-
-#include <CGAL/mesh_segmentation.h>
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -71,9 +72,10 @@ struct Options
   int resolution = CGAL_ext::defaults::voxel_resolution;
   double exit_threshold = -1, min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
   double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
-  bool refine = true, edge_length_weighting = false, last_high = false;
+  bool refine = CGAL_ext::defaults::refine_boundaries;
+  bool edge_length_weighting = CGAL_ext::defaults::refinement_edge_length_weighting, last_high = false;
   std::string core; // empty: the strategy's default
-  double stump_ratio = -1;
+  double stump_ratio = CGAL_ext::defaults::stump_boundary_ratio;
 };
 
 std::vector<std::string> split(const std::string& s, char sep)
@@ -97,45 +99,10 @@ struct Model
 struct Score
 {
   CGAL_ext::Segmentation_scores s;
-  int cd_count = 0; // references against which the cut discrepancy was defined
   double parts = 0, seconds = 0;
   bool ok = false;
   std::string error;
 };
-
-// Mean of the scores of `labels` against each reference (cut discrepancy over the defined ones).
-Score score_against(const tools::Mesh& mesh, const std::vector<double>& area, const std::vector<std::size_t>& labels,
-                    const std::vector<std::vector<std::size_t>>& references)
-{
-  Score r;
-  double cd_sum = 0;
-  for(const auto& ref : references) {
-    CGAL_ext::Segmentation_scores s;
-    s.rand_error = CGAL_ext::rand_index_error(labels, ref);
-    s.hamming = CGAL_ext::hamming_distance(labels, ref, area, s.hamming_rm, s.hamming_rf);
-    CGAL_ext::consistency_errors(labels, ref, s.gce, s.lce);
-    const double cd = CGAL_ext::cut_discrepancy(mesh, labels, ref);
-    r.s.rand_error += s.rand_error / references.size();
-    r.s.hamming += s.hamming / references.size();
-    r.s.hamming_rm += s.hamming_rm / references.size();
-    r.s.hamming_rf += s.hamming_rf / references.size();
-    r.s.gce += s.gce / references.size();
-    r.s.lce += s.lce / references.size();
-    if(std::isfinite(cd)) {
-      cd_sum += cd;
-      ++r.cd_count;
-    }
-  }
-  r.s.cut_discrepancy = r.cd_count ? cd_sum / r.cd_count : std::numeric_limits<double>::quiet_NaN();
-  r.ok = true;
-  return r;
-}
-
-std::size_t count_parts(const std::vector<std::size_t>& labels)
-{
-  std::vector<std::size_t> c;
-  return CGAL_ext::internal::compact_labels(labels, c);
-}
 
 // Runs `method` on one model; returns the per-mesh score.
 Score run_method(const Options& o, const std::string& method, const Model& m, tools::Input_mesh& in,
@@ -144,7 +111,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
   using Face = tools::Mesh::Face_index;
   namespace P = CGAL_ext::parameters;
   std::vector<std::size_t> labels(in.mesh.number_of_faces(), 0);
-  const auto start = std::chrono::steady_clock::now();
+  const tools::Stopwatch clock;
   if(method == "human") {
     // Leave one out: each human segmentation against the others, averaged.
     Score total;
@@ -152,80 +119,57 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
       total.error = "fewer than two human segmentations";
       return total;
     }
-    double cd_sum = 0, parts = 0;
+    std::vector<CGAL_ext::Segmentation_scores> each;
     for(std::size_t i = 0; i < humans.size(); ++i) {
       std::vector<std::vector<std::size_t>> others;
       for(std::size_t j = 0; j < humans.size(); ++j)
         if(j != i) others.push_back(humans[j]);
-      const Score s = score_against(in.mesh, area, humans[i], others);
-      const double w = 1.0 / humans.size();
-      total.s.rand_error += w * s.s.rand_error;
-      total.s.hamming += w * s.s.hamming;
-      total.s.hamming_rm += w * s.s.hamming_rm;
-      total.s.hamming_rf += w * s.s.hamming_rf;
-      total.s.gce += w * s.s.gce;
-      total.s.lce += w * s.s.lce;
-      if(std::isfinite(s.s.cut_discrepancy)) {
-        cd_sum += s.s.cut_discrepancy;
-        ++total.cd_count;
-      }
-      parts += w * count_parts(humans[i]);
+      each.push_back(CGAL_ext::mean_over_references(in.mesh, humans[i], others, area, in.input_face));
+      total.parts += static_cast<double>(CGAL_ext::number_of_parts(humans[i])) / humans.size();
     }
-    total.s.cut_discrepancy = total.cd_count ? cd_sum / total.cd_count : std::numeric_limits<double>::quiet_NaN();
-    total.parts = parts;
+    total.s = CGAL_ext::mean_scores(each);
     total.ok = true;
     return total;
   }
   if(method == "poisson" || method == "paper" || method == "gorelick") {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
-    const bool paper = method == "paper";
+    const auto strategy = method == "paper" ? CGAL_ext::Decomposition_strategy::PAPER
+                                            : CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
     const CGAL_ext::Core_face_selection core =
         o.core == "max-signature"   ? CGAL_ext::Core_face_selection::MAX_SIGNATURE
         : o.core == "deepest-voxel" ? CGAL_ext::Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-        : paper                     ? CGAL_ext::Core_face_selection::MAX_SIGNATURE
-                                    : CGAL_ext::defaults::core_face_selection;
-    const double threshold = o.exit_threshold >= 0 ? o.exit_threshold
-                             : paper ? CGAL_ext::defaults::paper_exit_threshold
-                                     : CGAL_ext::defaults::exit_threshold;
+                                    : CGAL_ext::defaults::core_face_selection_for(strategy);
     CGAL_ext::poisson_segmentation(
         in.mesh, label_map,
         P::voxel_resolution(o.resolution) |
             P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                         : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
-            P::decomposition_strategy(paper ? CGAL_ext::Decomposition_strategy::PAPER
-                                            : CGAL_ext::Decomposition_strategy::ALL_BRANCHES) |
-            P::exit_threshold(threshold) | P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) |
-            P::refinement_band(o.band) | P::max_part_fraction(o.max_part_fraction) |
-            P::refinement_edge_length_weighting(o.edge_length_weighting) |
+            P::decomposition_strategy(strategy) |
+            P::exit_threshold(o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(strategy)) |
+            P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
+            P::max_part_fraction(o.max_part_fraction) | P::refinement_edge_length_weighting(o.edge_length_weighting) |
             P::core_face_selection(core) |
-            P::stump_boundary_ratio(o.stump_ratio >= 0 ? o.stump_ratio : CGAL_ext::defaults::stump_boundary_ratio) |
-            P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::Peak_face_rule::COUNT));
+            P::stump_boundary_ratio(o.stump_ratio) |
+            P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);
   } else if(method == "sdf" || method == "sdf-k") {
-    auto segment_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_sdf", 0).first;
-    if(method == "sdf-k" && m.target_segments > 0) {
-      auto sdf = in.mesh.add_property_map<Face, double>("f:psb_sdf_values", 0.0).first;
-      CGAL::sdf_values(in.mesh, sdf);
-      CGAL::segmentation_from_sdf_values(in.mesh, sdf, segment_map, static_cast<std::size_t>(m.target_segments));
-      in.mesh.remove_property_map(sdf);
-    } else {
-      CGAL::segmentation_via_sdf_values(in.mesh, segment_map);
-    }
-    for(Face f : in.mesh.faces()) labels[f.idx()] = segment_map[f];
-    in.mesh.remove_property_map(segment_map);
+    labels = tools::sdf_segmentation(in.mesh, method == "sdf-k" && m.target_segments > 0
+                                                  ? static_cast<std::size_t>(m.target_segments)
+                                                  : 5)
+                 .labels;
   } else if(method != "one-segment") {
     Score s;
     s.error = "unknown method " + method;
     return s;
   }
-  const double seconds = CGAL_ext::internal::seconds_since(start);
-  // Back to the file's faces (PSB meshes are triangle meshes: the identity, unless repaired).
-  std::vector<std::size_t> per_input(in.polygons.size(), 0);
-  for(std::size_t t = 0; t < labels.size(); ++t) per_input[in.input_face[t]] = labels[t];
-  Score s = score_against(in.mesh, area, per_input, humans);
-  s.parts = static_cast<double>(count_parts(per_input));
+  const double seconds = clock.seconds();
+  const std::vector<std::size_t> per_input = tools::per_input_face_label(in, labels);
+  Score s;
+  s.s = CGAL_ext::mean_over_references(in.mesh, per_input, humans, area, in.input_face);
+  s.parts = static_cast<double>(CGAL_ext::number_of_parts(per_input));
   s.seconds = seconds;
+  s.ok = true;
   return s;
 }
 
@@ -352,7 +296,7 @@ int main(int argc, char** argv)
     std::vector<std::vector<Score>> scores(selected.size(), std::vector<Score>(o.methods.size()));
     std::atomic<std::size_t> next{0}, done{0};
     std::mutex print;
-    const auto start = std::chrono::steady_clock::now();
+    const tools::Stopwatch clock;
     auto worker = [&]() {
       for(std::size_t i; (i = next++) < selected.size();) {
         const Model& m = selected[i];
@@ -360,12 +304,10 @@ int main(int argc, char** argv)
           tools::Input_mesh in = tools::read_input_mesh(m.mesh);
           if(in.mesh.number_of_faces() != in.polygons.size())
             throw std::runtime_error(m.mesh + ": not a triangle mesh");
-          const std::vector<double> area = CGAL_ext::face_areas(in.mesh);
           std::vector<std::vector<std::size_t>> humans;
           for(const auto& h : m.human) humans.push_back(tools::read_segmentation(h, in.polygons.size()));
           // Areas by input face for the Hamming distance.
-          std::vector<double> input_area(in.polygons.size(), 0.0);
-          for(std::size_t t = 0; t < area.size(); ++t) input_area[in.input_face[t]] += area[t];
+          const std::vector<double> input_area = tools::input_face_areas(in);
           for(std::size_t k = 0; k < o.methods.size(); ++k) {
             try {
               scores[i][k] = run_method(o, o.methods[k], m, in, input_area, humans);
@@ -377,7 +319,7 @@ int main(int argc, char** argv)
           for(auto& s : scores[i]) s.error = e.what();
         }
         const std::size_t d = ++done;
-        const double elapsed = CGAL_ext::internal::seconds_since(start);
+        const double elapsed = clock.seconds();
         std::lock_guard<std::mutex> lock(print);
         std::cerr << "[" << d << "/" << selected.size() << "] " << m.category << " " << m.id;
         for(std::size_t k = 0; k < o.methods.size(); ++k)

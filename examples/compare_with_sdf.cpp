@@ -4,7 +4,7 @@
 //
 //   compare_with_sdf [MESH]      (default: CGAL's elephant)
 
-#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>

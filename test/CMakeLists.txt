@@ -4,7 +4,7 @@ include(GoogleTest)
 # One binary for the whole suite: CGAL's templates compile slowly, so files are few and large.
 add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_segmentation.cpp
                             test_metrics.cpp test_robustness.cpp)
-target_link_libraries(poisson_tests PRIVATE CGAL_ext::CGAL_ext GTest::gtest GTest::gtest_main)
+target_link_libraries(poisson_tests PRIVATE CGAL_ext_tools GTest::gtest GTest::gtest_main)
 if(CGAL_EXT_SAMPLE_MESH_DIR)
   target_compile_definitions(poisson_tests PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
 endif()
@@ -16,7 +16,7 @@ add_test(NAME poisson_segment_bad_input
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_test.sh $<TARGET_FILE:poisson_segment> "${PROJECT_SOURCE_DIR}/../shared/data"
                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 add_test(NAME install_and_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 4 parts")
+set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 6 parts")
 add_test(NAME poisson_segment_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:poisson_segment>)
 if(TARGET doc)
   add_test(NAME manual_builds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/manual_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})

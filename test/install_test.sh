@@ -12,4 +12,6 @@ test -f "$work/prefix/include/CGAL_ext/poisson_segmentation.h"
 test -x "$work/prefix/bin/poisson_segment"
 cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
 cmake --build "$work/outside" >/dev/null
-"$work/outside/uses_cgal_ext"
+# The installed tool's generated torso with five limbs: six parts.
+"$work/prefix/bin/poisson_segment" --ply "$work/torso.ply" >/dev/null
+"$work/outside/uses_cgal_ext" "$work/torso.ply" 6

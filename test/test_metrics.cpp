@@ -3,7 +3,7 @@
 
 #include "test_support.h"
 
-#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
 using namespace test_support;
 
@@ -40,7 +40,7 @@ TEST(Metrics, LabelsAreNamesNotNumbers)
 
 TEST(Metrics, OneSegmentHasNoConsistencyErrorAndNoCut)
 {
-  const Mesh cube = to_mesh(CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}}));
+  const Mesh cube = to_mesh(tools::make_box({{0, 0, 0}}, {{1, 1, 1}}));
   const std::vector<std::size_t> one(12, 0);
   std::vector<std::size_t> halves(12, 0);
   for(std::size_t f = 6; f < 12; ++f) halves[f] = 1;
@@ -67,7 +67,7 @@ TEST(Metrics, CutDiscrepancyOnACube)
 {
   // The face x = 1 against the face x = 0 of the unit cube: every cut vertex is one edge of
   // length 1 from the other cut; the average radius is sqrt(1/4 + 1/18) for every triangle.
-  const auto soup = CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}});
+  const auto soup = tools::make_box({{0, 0, 0}}, {{1, 1, 1}});
   const Mesh cube = to_mesh(soup);
   std::vector<std::size_t> a(12, 0), b(12, 0);
   for(std::size_t f = 0; f < 12; ++f) {

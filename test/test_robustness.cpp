@@ -4,7 +4,8 @@
 
 #include "segmentation_support.h"
 
-#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
+#include <CGAL_ext/Poisson_segmentation/voxelize.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -71,7 +72,7 @@ CGAL_ext::Poisson_signature_statistics signature_statistics(const Mesh& m)
 
 TEST(Robustness, HolesAreClosedForTheInsideTest)
 {
-  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5));
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5));
   const Mesh closed = to_mesh(soup);
   std::size_t closed_parts = 0;
   const auto closed_labels = segment(closed, CGAL::parameters::default_values(), &closed_parts);
@@ -114,7 +115,7 @@ TEST(Robustness, ARealOpenMeshIsClosedLikeItsHole)
 
 TEST(Robustness, OrientationDoesNotMatter)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4)));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
   Mesh inverted = m;
   CGAL::Polygon_mesh_processing::reverse_face_orientations(inverted);
   const auto a = CGAL_ext::voxelize(m), b = CGAL_ext::voxelize(inverted);
@@ -126,8 +127,8 @@ TEST(Robustness, OverlappingShellsEncloseTheirUnion)
 {
   // Two unit cubes overlapping in a 0.5 x 1 x 1 slab, as one mesh of two components: parity
   // would leave the slab outside; the winding number counts it twice, inside.
-  CGAL_ext::Triangle_soup soup = CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}});
-  const CGAL_ext::Triangle_soup second = CGAL_ext::make_box({{0.5, 0.0, 0.0}}, {{1.5, 1, 1}});
+  tools::Triangle_soup soup = tools::make_box({{0, 0, 0}}, {{1, 1, 1}});
+  const tools::Triangle_soup second = tools::make_box({{0.5, 0.0, 0.0}}, {{1.5, 1, 1}});
   const std::size_t offset = soup.points.size();
   soup.points.insert(soup.points.end(), second.points.begin(), second.points.end());
   for(auto t : second.triangles) soup.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
@@ -140,7 +141,7 @@ TEST(Robustness, OverlappingShellsEncloseTheirUnion)
 
 TEST(Robustness, HugeAndTinyCoordinatesGiveTheSameParts)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5)));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5)));
   std::size_t parts = 0;
   const auto reference = segment(m, CGAL::parameters::default_values(), &parts);
   for(const double scale : {1e-6, 1e6}) {
@@ -173,10 +174,10 @@ TEST(Robustness, NoVolumeAndNonFinitePointsAreRefused)
   } catch(const CGAL_ext::Invalid_input_error& e) {
     EXPECT_NE(std::string(e.what()).find("no voxel centre is inside"), std::string::npos) << e.what();
   }
-  Mesh nan = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 1));
+  Mesh nan = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 1));
   nan.point(*nan.vertices().begin()) = Point(std::numeric_limits<double>::quiet_NaN(), 0, 0);
   EXPECT_THROW(segment(nan, CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
-  Mesh infinite = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 1));
+  Mesh infinite = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 1));
   infinite.point(*infinite.vertices().begin()) = Point(0, std::numeric_limits<double>::infinity(), 0);
   EXPECT_THROW(segment(infinite, CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(Mesh(), CGAL::parameters::default_values()), CGAL_ext::Invalid_input_error);
@@ -184,7 +185,7 @@ TEST(Robustness, NoVolumeAndNonFinitePointsAreRefused)
 
 TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 2));
+  const Mesh m = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 2));
   try {
     segment(m, P::memory_limit(1e6));
     ADD_FAILURE() << "no refusal";

@@ -5,7 +5,7 @@
 
 #include "segmentation_support.h"
 
-#include <CGAL_ext/Poisson_segmentation/segmentation_metrics.h>
+#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Polygon_mesh_processing/transform.h>
@@ -20,7 +20,7 @@ namespace P = CGAL_ext::parameters;
 
 namespace {
 
-std::vector<std::size_t> known_labels(const CGAL_ext::Triangle_soup& soup)
+std::vector<std::size_t> known_labels(const tools::Triangle_soup& soup)
 {
   return std::vector<std::size_t>(soup.labels.begin(), soup.labels.end());
 }
@@ -34,12 +34,12 @@ Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
 
 // Boundary between labels: total shared-edge length and mean signed crease measure
 // (+(1 - cos) on concave edges, -(1 - cos) on convex ones).
-std::pair<double, double> boundary_measure(const CGAL_ext::Dual_graph& d, const std::vector<std::size_t>& label)
+std::pair<double, double> boundary_measure(const CGAL_ext::internal::Dual_graph& d, const std::vector<std::size_t>& label)
 {
   double length = 0, crease = 0;
   std::size_t edges = 0;
   for(std::size_t f = 0; f < d.number_of_faces(); ++f)
-    d.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::Dual_edge& e) {
+    d.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
       if(g < f || label[f] == label[g]) return;
       length += e.shared_edge_length;
       crease += (e.concave ? 1 : -1) * (1 - e.cos_angle);
@@ -52,7 +52,7 @@ std::pair<double, double> boundary_measure(const CGAL_ext::Dual_graph& d, const 
 
 TEST(Otsu, SplitsTwoLevelsAndLocatesThePeakFace)
 {
-  const auto s = CGAL_ext::split_path({9, 9, 9, 9, 9, 1, 1, 1});
+  const auto s = CGAL_ext::internal::split_path({9, 9, 9, 9, 9, 1, 1, 1});
   EXPECT_EQ(s.high_count, 5u);
   EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::COUNT), 4u);
   EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::LAST_HIGH), 4u);
@@ -67,7 +67,7 @@ TEST(Otsu, CountAndLastHighDifferOnANoisyPath)
 {
   // High values come back near the far end: the paper counts N1 = 5 faces from the core and
   // lands on a low face; the last-high rule takes the face of value 12.
-  const auto s = CGAL_ext::split_path({10, 11, 10, 9, 3, 2, 3, 12, 2});
+  const auto s = CGAL_ext::internal::split_path({10, 11, 10, 9, 3, 2, 3, 12, 2});
   EXPECT_EQ(s.high_count, 5u);
   EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::COUNT), 4u);
   EXPECT_EQ(s.peak_index(CGAL_ext::Peak_face_rule::LAST_HIGH), 7u);
@@ -77,18 +77,18 @@ TEST(Otsu, CountAndLastHighDifferOnANoisyPath)
 
 TEST(Otsu, ConstantAndEmptyPathsDoNotSplit)
 {
-  EXPECT_EQ(CGAL_ext::split_path({5, 5, 5, 5}).high_count, 0u);
-  EXPECT_EQ(CGAL_ext::split_path({5, 5, 5, 5}).w_diff, 0.0);
-  EXPECT_EQ(CGAL_ext::split_path({}).high_count, 0u);
-  EXPECT_EQ(CGAL_ext::split_path({0, 0, 0}).w_diff, 0.0); // all-zero signatures: no division by 0
+  EXPECT_EQ(CGAL_ext::internal::split_path({5, 5, 5, 5}).high_count, 0u);
+  EXPECT_EQ(CGAL_ext::internal::split_path({5, 5, 5, 5}).w_diff, 0.0);
+  EXPECT_EQ(CGAL_ext::internal::split_path({}).high_count, 0u);
+  EXPECT_EQ(CGAL_ext::internal::split_path({0, 0, 0}).w_diff, 0.0); // all-zero signatures: no division by 0
   // Two equal classes: every threshold between them is optimal; the lowest is taken.
-  EXPECT_EQ(CGAL_ext::otsu_threshold_bin({0, 0, 1, 1}, 0, 1), 0);
+  EXPECT_EQ(CGAL_ext::internal::otsu_threshold_bin({0, 0, 1, 1}, 0, 1), 0);
 }
 
 TEST(Segmentation, RecoversTheLimbsOfGeneratedShapes)
 {
   for(int limbs = 1; limbs <= 8; ++limbs) {
-    const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(limbs));
+    const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(limbs));
     std::size_t parts = 0;
     const auto labels = segment(to_mesh(soup), &parts);
     EXPECT_EQ(parts, static_cast<std::size_t>(limbs) + 1) << limbs << " limbs";
@@ -135,7 +135,7 @@ TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
 
 TEST(Segmentation, ConsistentUnderRigidMotionScaleAndShear)
 {
-  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5));
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5));
   const Mesh m = to_mesh(soup);
   const auto reference = segment(m);
   const double c = std::cos(0.6), s = std::sin(0.6);
@@ -183,12 +183,12 @@ TEST(Segmentation, Deterministic)
 TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
 {
   std::vector<Mesh> meshes;
-  for(int limbs : {3, 6}) meshes.push_back(to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(limbs))));
+  for(int limbs : {3, 6}) meshes.push_back(to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(limbs))));
   for(const Mesh& m : meshes) {
     const auto coarse = segment(m, P::refine_boundaries(false));
     const auto refined = segment(m);
     const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-    const auto dual = CGAL_ext::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+    const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
     const auto before = boundary_measure(dual, coarse), after = boundary_measure(dual, refined);
     EXPECT_GT(after.second, before.second + 0.01); // more concave on average
     EXPECT_LE(after.first, before.first);          // and not longer
@@ -213,12 +213,12 @@ TEST(Segmentation, SurfaceMeshAndPolyhedronAgree)
 
 TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
 {
-  auto big = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
-  auto small = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(2));
+  auto big = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
+  auto small = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2));
   const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), &k); return k; }();
   const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), &k); return k; }();
   // The small shape, shrunk and moved away, after the big one in the same soup.
-  CGAL_ext::Triangle_soup both = big;
+  tools::Triangle_soup both = big;
   const std::size_t offset = both.points.size();
   for(const auto& p : small.points) both.points.push_back({{10 + 0.8 * p[0], 0.8 * p[1], 0.8 * p[2]}});
   for(const auto& t : small.triangles) both.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
@@ -241,22 +241,22 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
 {
   // A limb thinner than a voxel has signature 0 (no inside voxel in reach): here limb 2's
   // faces are set to 0 by hand and the stages run on that signature.
-  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   Mesh m = to_mesh(soup);
   auto w = m.add_property_map<Mesh::Face_index, double>("f:w", 0.0).first;
   CGAL_ext::poisson_shape_signature(m, w);
   std::vector<double> signature;
   for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : w[f]);
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-  const auto dual = CGAL_ext::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
   const std::vector<char> all(signature.size(), 1);
   std::vector<int> label;
-  CGAL_ext::Decomposition_parameters p;
-  CGAL_ext::recursive_decomposition(dual, signature, all, p, label);
-  std::size_t parts = CGAL_ext::merge_small_parts(dual, label, signature.size() / 100);
-  for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::refine_part_boundary(dual, label, part, {});
-  CGAL_ext::keep_parts_connected(dual, label);
-  parts = CGAL_ext::merge_small_parts(dual, label, signature.size() / 100);
+  CGAL_ext::internal::Decomposition_parameters p;
+  CGAL_ext::internal::recursive_decomposition(dual, signature, all, p, label);
+  std::size_t parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
+  for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::internal::refine_part_boundary(dual, label, part, {});
+  CGAL_ext::internal::keep_parts_connected(dual, label);
+  parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
   EXPECT_EQ(parts, 5u);
   for(int l : label) {
     EXPECT_GE(l, 0);
@@ -271,12 +271,12 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
   EXPECT_NE(best->first, 0);
   // A signature that is 0 everywhere: one part, no division by zero.
   const std::vector<double> zero(signature.size(), 0.0);
-  EXPECT_EQ(CGAL_ext::recursive_decomposition(dual, zero, all, p, label), 1u);
+  EXPECT_EQ(CGAL_ext::internal::recursive_decomposition(dual, zero, all, p, label), 1u);
 }
 
 TEST(Segmentation, GorelickBaselineKeepsTheTorsoAsMainPart)
 {
-  const auto soup = CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4));
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   std::size_t parts = 0;
   const auto labels = segment(to_mesh(soup), P::segmentation_method(CGAL_ext::Segmentation_method::GORELICK), &parts);
   EXPECT_GE(parts, 5u);
@@ -291,7 +291,7 @@ TEST(Segmentation, GorelickBaselineKeepsTheTorsoAsMainPart)
 
 TEST(Segmentation, BadParametersThrow)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 2));
+  const Mesh m = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 2));
   EXPECT_THROW(segment(m, P::exit_threshold(1.5)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::min_part_size(-0.1)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::refinement_band(0.0)), CGAL_ext::Invalid_input_error);

@@ -48,7 +48,7 @@ Kernel::Aff_transformation_3 rotation(double ax, double ay)
 
 TEST(Signature, InvariantUnderRotationAndTranslation)
 {
-  std::vector<Mesh> meshes = {to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(5)))};
+  std::vector<Mesh> meshes = {to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5)))};
   Mesh elephant;
   if(read_sample_mesh("elephant.off", elephant)) meshes.push_back(elephant);
   // The thin limbs of the generated shape (2 to 4 voxels across) vary most with the grid.
@@ -67,7 +67,7 @@ TEST(Signature, InvariantUnderRotationAndTranslation)
 
 TEST(Signature, ScalesWithTheSquareOfTheMesh)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(3)));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(3)));
   const auto w = signature(m);
   // Scaling by a power of two is exact in floating point: the same voxels, U in grid units
   // unchanged, the signature times s^2 exactly.
@@ -86,8 +86,8 @@ TEST(Signature, ScalesWithTheSquareOfTheMesh)
 
 TEST(Signature, ThickPartsAboveThinParts)
 {
-  const auto shape = CGAL_ext::make_standard_articulated_shape(6);
-  const auto soup = CGAL_ext::make_articulated_shape_mesh(shape);
+  const auto shape = tools::make_standard_articulated_shape(6);
+  const auto soup = tools::make_articulated_shape_mesh(shape);
   const auto w = signature(to_mesh(soup));
   std::map<int, std::pair<double, int>> per_part;
   for(std::size_t f = 0; f < w.size(); ++f) {
@@ -107,7 +107,7 @@ TEST(Signature, ThickPartsAboveThinParts)
 
 TEST(Signature, WiderRingNeverLowers)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4)));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
   std::vector<double> previous = signature(m, P::signature_ring(0));
   for(int k = 1; k <= 3; ++k) {
     const auto w = signature(m, P::signature_ring(k));
@@ -120,7 +120,7 @@ TEST(Signature, WiderRingNeverLowers)
 
 TEST(Signature, GenericOverMeshTypesAndParameters)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4), 0.08));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4), 0.08));
   CGAL_ext::Poisson_signature_statistics stats;
   const auto w = signature(m, P::voxel_resolution(48) | P::statistics(&stats));
   EXPECT_EQ(std::max({stats.grid_size[0], stats.grid_size[1], stats.grid_size[2]}), 48);
@@ -146,12 +146,12 @@ TEST(Signature, GenericOverMeshTypesAndParameters)
 
 TEST(Signature, BadParametersThrow)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}}));
+  const Mesh m = to_mesh(tools::make_box({{0, 0, 0}}, {{1, 1, 1}}));
   EXPECT_THROW(signature(m, P::signature_ring(-1)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(signature(m, P::solver_tolerance(0.0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(signature(m, P::voxel_resolution(3)), CGAL_ext::Invalid_input_error);
   // A flat square has no volume: no inside voxel.
-  CGAL_ext::Triangle_soup flat;
+  tools::Triangle_soup flat;
   flat.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}};
   flat.triangles = {{{0, 1, 2}}, {{0, 2, 3}}};
   EXPECT_THROW(signature(to_mesh(flat)), CGAL_ext::Invalid_input_error);

@@ -4,7 +4,7 @@
 #ifndef CGAL_EXT_TEST_SUPPORT_H
 #define CGAL_EXT_TEST_SUPPORT_H
 
-#include <CGAL_ext/Poisson_segmentation/generated_shapes.h>
+#include <tools/generated_shapes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
@@ -49,7 +49,7 @@ inline bool read_sample_mesh(const std::string& name, Mesh& mesh)
   if(!test_support::read_sample_mesh(name, mesh))                                                 \
     GTEST_SKIP() << "sample mesh " << name << " not found (install libcgal-demo, or set MESH_DIR)";
 
-inline Mesh to_mesh(const CGAL_ext::Triangle_soup& soup)
+inline Mesh to_mesh(const tools::Triangle_soup& soup)
 {
   Mesh m;
   soup.to_mesh(m);

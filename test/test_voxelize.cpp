@@ -98,12 +98,12 @@ TEST(Voxelize, RayParityEqualsOracleOnRealMeshes)
 
 TEST(Voxelize, RayParityEqualsOracleOnGeneratedShapes)
 {
-  const std::vector<CGAL_ext::Triangle_soup> shapes = {
-      CGAL_ext::make_icosphere({{0.1, -0.2, 0.3}}, 1.0, 3), CGAL_ext::make_torus({{0, 0, 0}}, 1.0, 0.35, 48, 24),
-      CGAL_ext::make_box({{0, 0, 0}}, {{1, 0.7, 0.45}}),
+  const std::vector<tools::Triangle_soup> shapes = {
+      tools::make_icosphere({{0.1, -0.2, 0.3}}, 1.0, 3), tools::make_torus({{0, 0, 0}}, 1.0, 0.35, 48, 24),
+      tools::make_box({{0, 0, 0}}, {{1, 0.7, 0.45}}),
       // A box whose faces pass exactly through voxel centres and columns through its edges.
-      CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}}),
-      CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(6), 0.08)};
+      tools::make_box({{0, 0, 0}}, {{1, 1, 1}}),
+      tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(6), 0.08)};
   for(std::size_t s = 0; s < shapes.size(); ++s) {
     const Mesh m = to_mesh(shapes[s]);
     for(int resolution : {32, 64}) {
@@ -117,7 +117,7 @@ TEST(Voxelize, RayParityEqualsOracleOnGeneratedShapes)
 
 TEST(Voxelize, ZBufferExactOnConvexShapes)
 {
-  for(const auto& soup : {CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 3), CGAL_ext::make_box({{0, 0, 0}}, {{1, 0.7, 0.45}})}) {
+  for(const auto& soup : {tools::make_icosphere({{0, 0, 0}}, 1.0, 3), tools::make_box({{0, 0, 0}}, {{1, 0.7, 0.45}})}) {
     const Mesh m = to_mesh(soup);
     for(int resolution : {32, 64, 96}) {
       const auto ray = voxelize(m, Voxelizer::AABB_RAY_PARITY, resolution);
@@ -130,7 +130,7 @@ TEST(Voxelize, ZBufferExactOnConvexShapes)
 TEST(Voxelize, ZBufferIsSupersetOnConcaveShapes)
 {
   std::vector<Mesh> meshes;
-  meshes.push_back(to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(8), 0.08)));
+  meshes.push_back(to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(8), 0.08)));
   Mesh elephant;
   if(read_sample_mesh("elephant.off", elephant)) meshes.push_back(elephant);
   Mesh hand;
@@ -152,14 +152,14 @@ TEST(Voxelize, InsideVolumeConvergesToAnalyticVolume)
   const double pi = std::acos(-1.0);
   struct Case
   {
-    CGAL_ext::Triangle_soup soup;
+    tools::Triangle_soup soup;
     double volume, area;
   };
   const double a = 1.0, b = 0.73, c = 0.41;
   const std::vector<Case> cases = {
-      {CGAL_ext::make_icosphere({{0, 0, 0}}, 1.0, 5), 4.0 / 3.0 * pi, 4 * pi},
-      {CGAL_ext::make_torus({{0, 0, 0}}, 1.0, 0.4, 256, 128), 2 * pi * pi * 1.0 * 0.4 * 0.4, 4 * pi * pi * 1.0 * 0.4},
-      {CGAL_ext::make_box({{0, 0, 0}}, {{a, b, c}}), a * b * c, 2 * (a * b + b * c + c * a)}};
+      {tools::make_icosphere({{0, 0, 0}}, 1.0, 5), 4.0 / 3.0 * pi, 4 * pi},
+      {tools::make_torus({{0, 0, 0}}, 1.0, 0.4, 256, 128), 2 * pi * pi * 1.0 * 0.4 * 0.4, 4 * pi * pi * 1.0 * 0.4},
+      {tools::make_box({{0, 0, 0}}, {{a, b, c}}), a * b * c, 2 * (a * b + b * c + c * a)}};
   for(std::size_t i = 0; i < cases.size(); ++i) {
     const Mesh m = to_mesh(cases[i].soup);
     std::vector<double> error;
@@ -177,7 +177,7 @@ TEST(Voxelize, InsideVolumeConvergesToAnalyticVolume)
 
 TEST(Voxelize, PolyhedronAndCustomPointMapAgreeWithSurfaceMesh)
 {
-  const Mesh m = to_mesh(CGAL_ext::make_articulated_shape_mesh(CGAL_ext::make_standard_articulated_shape(4), 0.08));
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4), 0.08));
   const auto reference = voxelize(m, Voxelizer::AABB_RAY_PARITY, 48);
 
   CGAL::Polyhedron_3<Kernel> poly;
@@ -200,7 +200,7 @@ TEST(Voxelize, BadInputThrows)
 {
   Mesh empty;
   EXPECT_THROW(CGAL_ext::voxelize(empty), CGAL_ext::Invalid_input_error);
-  Mesh m = to_mesh(CGAL_ext::make_box({{0, 0, 0}}, {{1, 1, 1}}));
+  Mesh m = to_mesh(tools::make_box({{0, 0, 0}}, {{1, 1, 1}}));
   m.point(*m.vertices().begin()) = Point(std::nan(""), 0, 0);
   EXPECT_THROW(CGAL_ext::voxelize(m), CGAL_ext::Invalid_input_error);
 }

@@ -3,8 +3,7 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "CGAL_EXT_BUILD_FUZZERS needs clang (CXX=clang++; Debian: clang, libclang-rt-14-dev)")
 endif()
 add_executable(fuzz_segmentation fuzz_segmentation.cpp)
-target_include_directories(fuzz_segmentation PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(fuzz_segmentation PRIVATE CGAL_ext::CGAL_ext)
+target_link_libraries(fuzz_segmentation PRIVATE CGAL_ext_tools)
 # float-cast-overflow stays recoverable for test/ubsan_suppressions.txt (a CGAL defect).
 target_compile_options(fuzz_segmentation PRIVATE -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
                        -fsanitize-recover=float-cast-overflow -g -O1)

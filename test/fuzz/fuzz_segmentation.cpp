@@ -3,7 +3,8 @@
 // through the tool's reader and repairs, then poisson_segmentation() on a small grid. Any
 // outcome but a result or a documented exception (a crash, a sanitizer report, a hang) is a bug.
 
-#include "mesh_io.h"
+#include <tools/input_mesh.h>
+#include <tools/mesh_readers.h>
 
 #include <CGAL_ext/poisson_segmentation.h>
 
@@ -24,7 +25,7 @@ bool read_soup(const std::string& bytes, tools::Input_mesh& in)
                              : starts_with(bytes, "solid") || (!bytes.empty() && bytes[0] == '\0') ? "stl"
                                                                                               : "obj";
   std::istringstream is(bytes);
-  return tools::read_polygon_soup(is, format, bytes.size(), in).empty();
+  return tools::read_polygon_soup(is, format, bytes.size(), in.points, in.polygons).empty();
 }
 
 } // namespace

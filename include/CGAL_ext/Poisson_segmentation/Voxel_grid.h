@@ -111,6 +111,22 @@ public:
     return static_cast<int>(t);
   }
 
+  /// Calls `f(index)` for every voxel of the cube of (2 ring + 1)^3 voxels around the voxel
+  /// that holds point `p` (the paper's k-ring, Eq. 6), clipped to the grid, in index order.
+  template <typename Function>
+  void for_each_voxel_near(const std::array<double, 3>& p, int ring, const Function& f) const
+  {
+    int lo[3], hi[3];
+    for(int a = 0; a < 3; ++a) {
+      const int c = cell(a, p[a]);
+      lo[a] = (std::max)(0, c - ring);
+      hi[a] = (std::min)(m_n[a] - 1, c + ring);
+    }
+    for(int k = lo[2]; k <= hi[2]; ++k)
+      for(int j = lo[1]; j <= hi[1]; ++j)
+        for(int i = lo[0]; i <= hi[0]; ++i) f(index(i, j, k));
+  }
+
   bool is_inside(std::size_t v) const { return m_inside[v] != 0; }
   bool is_inside(int i, int j, int k) const { return m_inside[index(i, j, k)] != 0; }
   void set_inside(std::size_t v, bool inside) { m_inside[v] = inside ? 1 : 0; }

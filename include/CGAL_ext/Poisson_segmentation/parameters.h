@@ -9,6 +9,10 @@
 #include <stdexcept>
 #include <string>
 
+#if defined(__unix__) || defined(__APPLE__)
+#include <unistd.h>
+#endif
+
 namespace CGAL_ext {
 
 /// How inside voxels are found (see `voxelize()`).
@@ -54,30 +58,38 @@ enum class Core_face_selection {
   NEAREST_TO_DEEPEST_VOXEL
 };
 
+/// How the recursive decomposition ends.
+enum class Decomposition_strategy {
+  /// The paper's Table 1 exactly: the first failed exit test ends the loop.
+  PAPER,
+  /// The package's default: a branch whose exit test fails stays in the main part and is no
+  /// longer a candidate far face; the loop goes on until no candidate is left.
+  ALL_BRANCHES
+};
+
+/// Where along the geodesic path core -> far the peak face f_p lies.
+enum class Peak_face_rule {
+  /// The paper's 5.2: the N1-th face from the core, N1 the number of faces above Otsu's threshold.
+  COUNT,
+  /// The last face above the threshold, counted from the core: where the signature finally
+  /// drops, so that a limb is not cut short when the path runs long over the body.
+  LAST_HIGH
+};
+
 /// Thrown by the library for input it cannot process (empty mesh, non-finite coordinates,
-/// non-triangle faces where triangles are needed, no inside voxel, a grid too large).
+/// non-triangle faces where triangles are needed, no inside voxel, a grid too large) and for
+/// named parameters out of range. `parameter()` names the named parameter that would change
+/// the outcome, where there is one (`memory_limit`, `close_holes`, `voxel_resolution`, ...).
 class Invalid_input_error : public std::invalid_argument
 {
 public:
-  explicit Invalid_input_error(const std::string& what) : std::invalid_argument(what) {}
-};
+  explicit Invalid_input_error(const std::string& what, const std::string& parameter = std::string())
+    : std::invalid_argument(what), m_parameter(parameter)
+  {}
+  const std::string& parameter() const { return m_parameter; }
 
-/// Filled by the functions that accept the `statistics` named parameter.
-struct Poisson_signature_statistics
-{
-  int grid_size[3] = {0, 0, 0};        ///< voxels along x, y and z
-  double voxel_size = 0;               ///< edge length h of a voxel, in mesh units
-  std::size_t inside_voxels = 0;       ///< voxels whose centre is inside the mesh
-  int solver_iterations = 0;           ///< iterations of the iterative solvers (0 for Cholesky)
-  double solver_relative_residual = 0; ///< ||b - A u|| / ||b|| reached
-  double max_potential = 0;            ///< maximum of U in grid units (h = 1)
-  double seconds_voxelize = 0;         ///< wall-clock time of the voxelization
-  double seconds_solve = 0;            ///< wall-clock time of the Poisson solve
-  double seconds_signature = 0;        ///< wall-clock time of the face signature
-  std::size_t holes_closed = 0;        ///< border cycles closed for the inside test
-  std::size_t border_edges = 0;        ///< edges with a face on one side only
-  std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
-  double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
+private:
+  std::string m_parameter;
 };
 
 namespace internal_np {
@@ -144,13 +156,6 @@ using CGAL::parameters::get_parameter;
 using CGAL::parameters::verbose;
 using internal_np::operator|;
 
-/// Combines two lists of named parameters; the same as `a | b`.
-template <typename A, typename B>
-auto combine(const A& a, const B& b)
-{
-  return internal_np::combine_parameters(a, b);
-}
-
 #define CGAL_EXT_NAMED_PARAMETER(NAME)                                                  \
   template <typename T>                                                                 \
   CGAL::Named_function_parameters<T, internal_np::NAME##_t> NAME(const T& value)        \
@@ -188,8 +193,12 @@ CGAL_EXT_NAMED_PARAMETER(memory_limit)
 
 } // namespace parameters
 
-/// Defaults of the named parameters, in one place.
+/// Defaults of the named parameters, in one place: the library, the tools and the benchmarks
+/// read them here.
 namespace defaults {
+constexpr Segmentation_method segmentation_method = Segmentation_method::RECURSIVE_POISSON;
+constexpr Decomposition_strategy decomposition_strategy = Decomposition_strategy::ALL_BRANCHES;
+constexpr Peak_face_rule peak_face_rule = Peak_face_rule::COUNT;
 /// Voxels along the bounding box's longest side. Chosen on the PSB development split (README).
 constexpr int voxel_resolution = 64;
 constexpr Voxelizer voxelizer = Voxelizer::AABB_RAY_PARITY;
@@ -210,6 +219,16 @@ constexpr double exit_threshold = 0.3;
 constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
 /// The paper's exit threshold, the default of the `PAPER` strategy.
 constexpr double paper_exit_threshold = 0.4;
+/// The exit threshold's default depends on the strategy: the paper's is the paper's own.
+constexpr double exit_threshold_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? paper_exit_threshold : exit_threshold;
+}
+/// Likewise the core face: the paper's strategy is the paper's throughout (Eq. 10).
+constexpr Core_face_selection core_face_selection_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? Core_face_selection::MAX_SIGNATURE : core_face_selection;
+}
 /// Parts with fewer faces than this fraction of their connected component are merged back.
 constexpr double min_part_size = 0.01;
 /// A branch cut next to an earlier part extends it when their shared boundary is at least this
@@ -225,6 +244,17 @@ constexpr double refinement_convex_weight = 0.3;
 constexpr bool refinement_edge_length_weighting = false;
 /// Gorelick et al.'s threshold: 60% of the maximum signature (paper Fig. 7).
 constexpr double gorelick_fraction = 0.6;
+constexpr bool verbose = false;
+/// Bytes the solve may use: three quarters of the physical memory where the system tells it,
+/// else 16 GiB.
+inline double memory_limit()
+{
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
+  if(pages > 0 && page > 0) return 0.75 * static_cast<double>(pages) * static_cast<double>(page);
+#endif
+  return 16.0 * (1u << 30);
+}
 } // namespace defaults
 
 } // namespace CGAL_ext

@@ -177,7 +177,6 @@ public:
     m_work.resize(m_coarse.size() + 1);
   }
 
-  int levels() const { return static_cast<int>(m_coarse.size()) + 1; }
 
   // z = M^{-1} r by one V-cycle from a zero initial guess.
   void apply(const std::vector<double>& r, std::vector<double>& z) const { v_cycle(0, r, z); }

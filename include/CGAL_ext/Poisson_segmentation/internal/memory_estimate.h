@@ -11,22 +11,8 @@
 #include <cstdio>
 #include <string>
 
-#if defined(__unix__) || defined(__APPLE__)
-#include <unistd.h>
-#endif
-
 namespace CGAL_ext {
 namespace internal {
-
-/// Three quarters of the machine's physical memory where the system tells it, else 16 GiB.
-inline double default_memory_limit()
-{
-#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGE_SIZE)
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGE_SIZE);
-  if(pages > 0 && page > 0) return 0.75 * static_cast<double>(pages) * static_cast<double>(page);
-#endif
-  return 16.0 * (1u << 30);
-}
 
 /// Peak bytes of the solve, measured (README, issue 2): the dense per-voxel arrays (inside flag,
 /// unknown number, potential, and their multigrid levels) plus, per unknown, the solver's
@@ -50,7 +36,8 @@ inline void check_memory(double bytes, double limit, const std::string& what)
 {
   if(bytes > limit)
     throw Invalid_input_error(what + " would need about " + gigabytes(bytes) + ", over the memory limit of " +
-                              gigabytes(limit) + " (lower the voxel resolution, or raise memory_limit, --memory-limit)");
+                                  gigabytes(limit) + " (lower voxel_resolution, or raise memory_limit)",
+                              "memory_limit");
 }
 
 } // namespace internal

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The mesh's geometry read once through its vertex point map, as doubles.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_TRIANGLES_H
-#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_TRIANGLES_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_GEOMETRY_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_GEOMETRY_H
 
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
@@ -22,6 +22,19 @@
 
 namespace CGAL_ext {
 namespace internal {
+
+inline std::array<double, 3> sub(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
+}
+inline double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
+}
 
 /// Points of the vertices (by vertex index), the faces as vertex index lists (by face index),
 /// and the bounding box. Coordinates are read with the traits' `Compute_x_3` and friends.
@@ -145,4 +158,4 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
 } // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_TRIANGLES_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_GEOMETRY_H

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The Princeton Segmentation Benchmark's metrics (Chen, Golovinskiy and Funkhouser 2009), as
 // the benchmark's own code defines them: Rand index error, Hamming distance with its missing and
-// false-alarm rates, Global and Local Consistency Error, and Cut Discrepancy. Lower is better.
+// false-alarm rates, Global and Local Consistency Error, and Cut Discrepancy, and the benchmark's
+// score of a segmentation, their mean over the reference segmentations. Lower is better.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_SEGMENTATION_METRICS_H
-#define CGAL_EXT_POISSON_SEGMENTATION_SEGMENTATION_METRICS_H
+#ifndef CGAL_EXT_SEGMENTATION_EVALUATION_SEGMENTATION_METRICS_H
+#define CGAL_EXT_SEGMENTATION_EVALUATION_SEGMENTATION_METRICS_H
 
-#include <CGAL_ext/Poisson_segmentation/internal/mesh_triangles.h>
+#include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 
 #include <CGAL/boost/graph/helpers.h>
 
@@ -33,6 +34,8 @@ struct Segmentation_scores
   double gce = 0;             ///< Global Consistency Error
   double lce = 0;             ///< Local Consistency Error
   double cut_discrepancy = 0; ///< NaN when either segmentation has no cut
+  /// With the means of `mean_scores()`: how many of the means' cut discrepancies were defined.
+  std::size_t cut_discrepancy_count = 0;
 };
 
 namespace internal {
@@ -258,6 +261,66 @@ double cut_discrepancy(const TriangleMesh& tm, const std::vector<std::size_t>& a
   return radius > 0 ? sum / count / radius : std::numeric_limits<double>::quiet_NaN();
 }
 
+/// The mean of `scores`, the benchmark's way: the cut discrepancy over the scores where it is
+/// defined (NaN where it is nowhere), with their number in `cut_discrepancy_count`.
+inline Segmentation_scores mean_scores(const std::vector<Segmentation_scores>& scores)
+{
+  Segmentation_scores mean;
+  double cd_sum = 0;
+  const double n = static_cast<double>(scores.size());
+  for(const Segmentation_scores& s : scores) {
+    mean.rand_error += s.rand_error / n;
+    mean.hamming += s.hamming / n;
+    mean.hamming_rm += s.hamming_rm / n;
+    mean.hamming_rf += s.hamming_rf / n;
+    mean.gce += s.gce / n;
+    mean.lce += s.lce / n;
+    if(std::isfinite(s.cut_discrepancy)) {
+      cd_sum += s.cut_discrepancy;
+      ++mean.cut_discrepancy_count;
+    }
+  }
+  mean.cut_discrepancy =
+      mean.cut_discrepancy_count ? cd_sum / mean.cut_discrepancy_count : std::numeric_limits<double>::quiet_NaN();
+  return mean;
+}
+
+/// The benchmark's score of segmentation `labels`: the mean of its scores against each of the
+/// `references` (`mean_scores()`). Labels, references and `area` are by face of the input,
+/// which may differ from the faces of `tm` when it was triangulated: face t of `tm` comes from
+/// input face `input_face[t]` (empty: the identity). The cut discrepancy runs on `tm`.
+template <typename TriangleMesh>
+Segmentation_scores mean_over_references(const TriangleMesh& tm, const std::vector<std::size_t>& labels,
+                                         const std::vector<std::vector<std::size_t>>& references,
+                                         const std::vector<double>& area,
+                                         const std::vector<std::size_t>& input_face = std::vector<std::size_t>())
+{
+  auto on_mesh = [&](const std::vector<std::size_t>& l) {
+    if(input_face.empty()) return l;
+    std::vector<std::size_t> r(input_face.size());
+    for(std::size_t t = 0; t < r.size(); ++t) r[t] = l[input_face[t]];
+    return r;
+  };
+  const std::vector<std::size_t> labels_on_mesh = on_mesh(labels);
+  std::vector<Segmentation_scores> scores;
+  for(const std::vector<std::size_t>& reference : references) {
+    Segmentation_scores s;
+    s.rand_error = rand_index_error(labels, reference);
+    s.hamming = hamming_distance(labels, reference, area, s.hamming_rm, s.hamming_rf);
+    consistency_errors(labels, reference, s.gce, s.lce);
+    s.cut_discrepancy = cut_discrepancy(tm, labels_on_mesh, on_mesh(reference));
+    scores.push_back(s);
+  }
+  return mean_scores(scores);
+}
+
+/// The number of distinct labels.
+inline std::size_t number_of_parts(const std::vector<std::size_t>& labels)
+{
+  std::vector<std::size_t> compact;
+  return internal::compact_labels(labels, compact);
+}
+
 /// All metrics of segmentation `a` against reference `b` (both by face index) on `tm`.
 template <typename TriangleMesh>
 Segmentation_scores compare_segmentations(const TriangleMesh& tm, const std::vector<std::size_t>& a,
@@ -273,4 +336,4 @@ Segmentation_scores compare_segmentations(const TriangleMesh& tm, const std::vec
 
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_SEGMENTATION_METRICS_H
+#endif // CGAL_EXT_SEGMENTATION_EVALUATION_SEGMENTATION_METRICS_H

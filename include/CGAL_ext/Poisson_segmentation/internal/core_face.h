@@ -2,13 +2,12 @@
 // Where the decomposition starts: the core face (paper Eq. 10), or a choice robust to the
 // signature's spikes at concave junctions.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H
-#define CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CORE_FACE_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CORE_FACE_H
 
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
-#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
-#include <CGAL_ext/Poisson_segmentation/internal/mesh_triangles.h>
-#include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 
 #include <array>
 #include <cstddef>
@@ -16,6 +15,7 @@
 #include <vector>
 
 namespace CGAL_ext {
+namespace internal {
 
 /// The face of maximum signature among the faces with `in_component[f]` (lowest index on ties);
 /// the number of faces when there is none.
@@ -74,7 +74,7 @@ inline Voxel_regions voxel_regions(const Voxel_grid& grid, const std::vector<dou
 /// The face of the component nearest (by centroid) to the deepest inside voxel of the voxel
 /// region that the component's maximum-signature face reads its signature from. Falls back
 /// to the maximum-signature face when no inside voxel is in reach.
-inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::Mesh_geometry& geometry,
+inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const Mesh_geometry& geometry,
                                            const Voxel_grid& grid, const std::vector<double>& potential,
                                            const Voxel_regions& regions, int ring, const std::vector<double>& signature,
                                            const std::vector<char>& in_component)
@@ -83,16 +83,10 @@ inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::
   if(fallback == signature.size()) return fallback;
   // The inside voxel of highest U around the fallback face's vertices: a voxel of the right body.
   std::size_t seed = grid.number_of_voxels();
-  for(std::size_t v : geometry.faces[fallback]) {
-    int c[3];
-    for(int a = 0; a < 3; ++a) c[a] = grid.cell(a, geometry.points[v][a]);
-    for(int k = (std::max)(0, c[2] - ring); k <= (std::min)(grid.size(2) - 1, c[2] + ring); ++k)
-      for(int j = (std::max)(0, c[1] - ring); j <= (std::min)(grid.size(1) - 1, c[1] + ring); ++j)
-        for(int i = (std::max)(0, c[0] - ring); i <= (std::min)(grid.size(0) - 1, c[0] + ring); ++i) {
-          const std::size_t x = grid.index(i, j, k);
-          if(grid.is_inside(x) && (seed == grid.number_of_voxels() || potential[x] > potential[seed])) seed = x;
-        }
-  }
+  for(std::size_t v : geometry.faces[fallback])
+    grid.for_each_voxel_near(geometry.points[v], ring, [&](std::size_t x) {
+      if(grid.is_inside(x) && (seed == grid.number_of_voxels() || potential[x] > potential[seed])) seed = x;
+    });
   if(seed == grid.number_of_voxels()) return fallback;
   const std::size_t deepest = regions.deepest[static_cast<std::size_t>(regions.region[seed])];
   const std::size_t nx = static_cast<std::size_t>(grid.size(0)), nxy = nx * static_cast<std::size_t>(grid.size(1));
@@ -103,8 +97,8 @@ inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::
   double best = std::numeric_limits<double>::infinity();
   for(std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if(!in_component[f]) continue;
-    const auto q = internal::sub(d.centroid[f], p);
-    const double dist = internal::dot3(q, q);
+    const auto q = sub(d.centroid[f], p);
+    const double dist = dot3(q, q);
     if(dist < best) {
       best = dist;
       core = f;
@@ -113,15 +107,7 @@ inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::
   return core;
 }
 
-/// The same, computing the voxel regions for this one call.
-inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const internal::Mesh_geometry& geometry,
-                                           const Voxel_grid& grid, const std::vector<double>& potential, int ring,
-                                           const std::vector<double>& signature, const std::vector<char>& in_component)
-{
-  return deepest_voxel_core_face(d, geometry, grid, potential, voxel_regions(grid, potential), ring, signature,
-                                 in_component);
-}
-
+} // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_CORE_FACE_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CORE_FACE_H

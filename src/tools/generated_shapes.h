@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Closed triangle meshes of known shape, for tests, examples and demonstrations: a ball, a
+// Closed triangle meshes of known shape, for the tests and the tool's default input: a ball, a
 // torus, a box, and articulated shapes (a torso with limbs) whose part of each face is known.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_GENERATED_SHAPES_H
-#define CGAL_EXT_POISSON_SEGMENTATION_GENERATED_SHAPES_H
+#ifndef CGAL_EXT_TOOLS_GENERATED_SHAPES_H
+#define CGAL_EXT_TOOLS_GENERATED_SHAPES_H
 
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -18,7 +18,7 @@
 #include <utility>
 #include <vector>
 
-namespace CGAL_ext {
+namespace tools {
 
 /// Triangles over a shared point list, outward oriented, with a known part label per triangle
 /// (-1 where the shape has no parts).
@@ -328,6 +328,6 @@ inline Triangle_soup make_articulated_shape_mesh(const Articulated_shape& shape,
   return soup;
 }
 
-} // namespace CGAL_ext
+} // namespace tools
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_GENERATED_SHAPES_H
+#endif // CGAL_EXT_TOOLS_GENERATED_SHAPES_H

@@ -2,15 +2,16 @@
 // The paper's baseline (Gorelick et al. 2004, paper Fig. 7): the main part is where the
 // signature reaches a fixed fraction of its maximum; the rest falls apart into the parts.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_GORELICK_DECOMPOSITION_H
-#define CGAL_EXT_POISSON_SEGMENTATION_GORELICK_DECOMPOSITION_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_GORELICK_DECOMPOSITION_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_GORELICK_DECOMPOSITION_H
 
-#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
 
 #include <cstddef>
 #include <vector>
 
 namespace CGAL_ext {
+namespace internal {
 
 /// Labels the faces with `in_component[f]`: 0 for the main part (signature at least `fraction`
 /// of the component's maximum), 1, 2, ... for the connected pieces of the rest, in order of
@@ -33,6 +34,7 @@ inline std::size_t gorelick_decomposition(const Dual_graph& d, const std::vector
   return pieces + 1;
 }
 
+} // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_GORELICK_DECOMPOSITION_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_GORELICK_DECOMPOSITION_H

@@ -2,12 +2,13 @@
 // Stage 4 (paper 5.1-5.3, Table 1): recursive binary decomposition along geodesic paths from
 // the core face, split by Otsu's threshold on the signature.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
-#define CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_RECURSIVE_DECOMPOSITION_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_RECURSIVE_DECOMPOSITION_H
 
-#include <CGAL_ext/Poisson_segmentation/core_face.h>
-#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/core_face.h>
+#include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/statistics.h>
 
 #include <algorithm>
 #include <cmath>
@@ -16,39 +17,14 @@
 #include <vector>
 
 namespace CGAL_ext {
+namespace internal {
 
-/// How the recursive decomposition ends.
-enum class Decomposition_strategy {
-  /// The paper's Table 1 exactly: the first failed exit test ends the loop.
-  PAPER,
-  /// The package's default: a branch whose exit test fails stays in the main part and is no
-  /// longer a candidate far face; the loop goes on until no candidate is left.
-  ALL_BRANCHES
-};
-
-/// Where along the geodesic path core -> far the peak face f_p lies.
-enum class Peak_face_rule {
-  /// The paper's 5.2: the N1-th face from the core, N1 the number of faces above Otsu's threshold.
-  COUNT,
-  /// The last face above the threshold, counted from the core: where the signature finally
-  /// drops, so that a limb is not cut short when the path runs long over the body.
-  LAST_HIGH
-};
-
-/// One pass of the loop, for logs and the examples.
-struct Decomposition_step
+/// The bin of `v` in the paper's 256-bin histogram of [lo, hi]; 0 when the range is empty.
+inline int histogram_bin(double v, double lo, double hi)
 {
-  std::size_t core_face = 0, far_face = 0, peak_face = 0;
-  std::size_t path_length = 0; ///< faces on the geodesic path core -> far
-  std::size_t high_count = 0;  ///< N1: faces of the path above Otsu's threshold
-  double threshold = 0;        ///< Otsu's threshold, in signature units
-  double w1 = 0, w2 = 0;       ///< mean signature above and below the threshold on the path
-  double w_diff = 0;           ///< |w1 - w2| / max(w1, w2) (Eq. 12)
-  bool cut = false;            ///< faces were cut off the main part
-  int extends_part = 0;        ///< > 0: the cut extends this earlier part (a stump), no new part
-  std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
-  const char* reason = "";     ///< why no part was made
-};
+  if(!(hi > lo)) return 0;
+  return (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo))));
+}
 
 /// Otsu's threshold (maximum between-class variance) of `values` on a 256-bin histogram of
 /// the values normalized to [0, 255], as the paper does. Returns the bin t: the high class is
@@ -57,10 +33,7 @@ inline int otsu_threshold_bin(const std::vector<double>& values, double lo, doub
 {
   if(values.empty() || !(hi > lo)) return 255;
   double histogram[256] = {0};
-  for(double v : values) {
-    const int b = (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo))));
-    histogram[b] += 1;
-  }
+  for(double v : values) histogram[histogram_bin(v, lo, hi)] += 1;
   const double total = static_cast<double>(values.size());
   double sum_all = 0;
   for(int b = 0; b < 256; ++b) sum_all += b * histogram[b];
@@ -111,8 +84,7 @@ inline Path_split split_path(const std::vector<double>& path_signature)
   std::size_t n2 = 0;
   for(std::size_t i = 0; i < path_signature.size(); ++i) {
     const double v = path_signature[i];
-    const int b = hi > lo ? (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo)))) : 0;
-    if(b > t) {
+    if(histogram_bin(v, lo, hi) > t) {
       ++s.high_count;
       s.last_high = i;
       sum1 += v;
@@ -158,10 +130,10 @@ inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std
 /// Parameters of the recursive decomposition.
 struct Decomposition_parameters
 {
-  Decomposition_strategy strategy = Decomposition_strategy::ALL_BRANCHES;
+  Decomposition_strategy strategy = defaults::decomposition_strategy;
   double exit_threshold = defaults::exit_threshold;       ///< a branch is cut when w_diff >= this
   double max_part_fraction = defaults::max_part_fraction; ///< no part may take more of the component's faces
-  Peak_face_rule peak_rule = Peak_face_rule::COUNT;
+  Peak_face_rule peak_rule = defaults::peak_face_rule;
   /// A branch is a stump of an earlier part when its boundary with that part is at least this
   /// fraction of its boundary with the rest of the main part.
   double stump_boundary_ratio = defaults::stump_boundary_ratio;
@@ -288,108 +260,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   return static_cast<std::size_t>(parts) + 1;
 }
 
-/// Merges every part (label >= 1) with fewer than `min_faces` faces into the neighbouring part
-/// with which it shares the most dual edges (the main part on ties or when isolated), then
-/// renumbers the labels densely in their original order. Returns the number of labels.
-inline std::size_t merge_small_parts(const Dual_graph& d, std::vector<int>& label, std::size_t min_faces)
-{
-  int max_label = -1;
-  for(int l : label) max_label = (std::max)(max_label, l);
-  if(max_label < 1) return max_label + 1;
-  for(;;) {
-    std::vector<std::size_t> size(max_label + 1, 0);
-    for(int l : label)
-      if(l >= 0) ++size[l];
-    // The smallest part under the bound first, so that merges cascade deterministically.
-    int victim = -1;
-    for(int l = 1; l <= max_label; ++l)
-      if(size[l] > 0 && size[l] < min_faces && (victim < 0 || size[l] < size[victim])) victim = l;
-    if(victim < 0) break;
-    std::vector<std::size_t> shared(max_label + 1, 0);
-    for(std::size_t f = 0; f < label.size(); ++f) {
-      if(label[f] != victim) continue;
-      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
-        if(label[g] >= 0 && label[g] != victim) ++shared[label[g]];
-      });
-    }
-    int target = 0;
-    for(int l = 1; l <= max_label; ++l)
-      if(shared[l] > shared[target]) target = l;
-    for(int& l : label)
-      if(l == victim) l = target;
-  }
-  std::vector<int> renumber(max_label + 1, -1);
-  int next = 0;
-  std::vector<std::size_t> size(max_label + 1, 0);
-  for(int l : label)
-    if(l >= 0) ++size[l];
-  for(int l = 0; l <= max_label; ++l)
-    if(size[l] > 0 || l == 0) renumber[l] = next++;
-  for(int& l : label)
-    if(l >= 0) l = renumber[l];
-  return static_cast<std::size_t>(next);
-}
-
-/// Keeps each label's largest connected piece (the main part's too); every smaller piece joins
-/// the neighbouring label with which it shares the most dual edges. Labels stay as they are
-/// otherwise (a label can vanish: call `merge_small_parts` to renumber).
-inline void keep_parts_connected(const Dual_graph& d, std::vector<int>& label)
-{
-  const std::size_t n = d.number_of_faces();
-  std::vector<int> piece(n, -1);
-  std::vector<std::size_t> piece_size;
-  std::vector<int> piece_label;
-  std::vector<std::size_t> stack;
-  for(std::size_t s = 0; s < n; ++s) {
-    if(label[s] < 0 || piece[s] >= 0) continue;
-    const int id = static_cast<int>(piece_size.size());
-    piece_size.push_back(0);
-    piece_label.push_back(label[s]);
-    piece[s] = id;
-    stack.push_back(s);
-    while(!stack.empty()) {
-      const std::size_t f = stack.back();
-      stack.pop_back();
-      ++piece_size[id];
-      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
-        if(piece[g] < 0 && label[g] == label[s]) {
-          piece[g] = id;
-          stack.push_back(g);
-        }
-      });
-    }
-  }
-  // The largest piece of each label (the first on ties) keeps it.
-  std::vector<int> keeper;
-  for(std::size_t i = 0; i < piece_size.size(); ++i) {
-    const int l = piece_label[i];
-    if(static_cast<int>(keeper.size()) <= l) keeper.resize(l + 1, -1);
-    if(keeper[l] < 0 || piece_size[i] > piece_size[keeper[l]]) keeper[l] = static_cast<int>(i);
-  }
-  for(std::size_t i = 0; i < piece_size.size(); ++i) {
-    if(keeper[piece_label[i]] == static_cast<int>(i)) continue;
-    std::vector<std::size_t> shared(keeper.size(), 0);
-    for(std::size_t f = 0; f < n; ++f) {
-      if(piece[f] != static_cast<int>(i)) continue;
-      d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
-        if(label[g] >= 0 && piece[g] != static_cast<int>(i)) ++shared[label[g]];
-      });
-    }
-    int target = piece_label[i];
-    std::size_t best = 0;
-    for(std::size_t l = 0; l < shared.size(); ++l)
-      if(shared[l] > best) {
-        best = shared[l];
-        target = static_cast<int>(l);
-      }
-    for(std::size_t f = 0; f < n; ++f)
-      if(piece[f] == static_cast<int>(i)) {
-        label[f] = target;
-        piece[f] = keeper[target] >= 0 ? keeper[target] : piece[f];
-      }
-  }
-}
-
+} // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_RECURSIVE_DECOMPOSITION_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_RECURSIVE_DECOMPOSITION_H

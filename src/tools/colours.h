@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Colours for drawing results: one per part label, and a heat ramp for the signature.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
-#define CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
+#ifndef CGAL_EXT_TOOLS_COLOURS_H
+#define CGAL_EXT_TOOLS_COLOURS_H
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 
-namespace CGAL_ext {
+namespace tools {
 
 /// A colour per part label that tells neighbouring labels apart (golden-angle hues); label 0,
 /// the main part, is pale.
@@ -36,6 +36,6 @@ inline std::array<unsigned char, 3> heat_colour(double t)
   return c;
 }
 
-} // namespace CGAL_ext
+} // namespace tools
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
+#endif // CGAL_EXT_TOOLS_COLOURS_H

@@ -2,11 +2,12 @@
 // Stage 5 (paper 6, Eq. 13-14): each part's boundary with the main part moved onto concave
 // creases by a minimum cut (boost::boykov_kolmogorov_max_flow) in a band around it.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
-#define CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_BOUNDARY_REFINEMENT_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_BOUNDARY_REFINEMENT_H
 
-#include <CGAL_ext/Poisson_segmentation/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/statistics.h>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
@@ -18,6 +19,7 @@
 #include <vector>
 
 namespace CGAL_ext {
+namespace internal {
 
 /// Parameters of the boundary refinement.
 struct Refinement_parameters
@@ -32,23 +34,11 @@ struct Refinement_parameters
   bool weight_by_edge_length = defaults::refinement_edge_length_weighting;
 };
 
-/// What one part's refinement did.
-struct Refinement_report
-{
-  int part = 0;
-  std::size_t band_faces = 0, moved_to_part = 0, moved_to_main = 0;
-  double flow = 0;
-};
-
-namespace internal {
-
 // cost(i, j) = eta (1 - cos alpha_ij), eta = 1 on concave and `convex_weight` on convex edges.
 inline double crease_cost(const Dual_edge& e, double convex_weight)
 {
   return (e.concave ? 1.0 : convex_weight) * (1 - e.cos_angle);
 }
-
-} // namespace internal
 
 /// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
 /// other parts are left alone. Returns what was done.
@@ -102,7 +92,7 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   for(std::size_t f : faces)
     d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
       if(node[g] >= 0) {
-        cost_sum += internal::crease_cost(e, p.convex_weight);
+        cost_sum += crease_cost(e, p.convex_weight);
         length_sum += e.shared_edge_length;
         ++edge_count;
       }
@@ -133,7 +123,7 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
     d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
       if(node[h] >= 0) {
         if(static_cast<std::size_t>(node[h]) > i) { // each undirected edge once
-          double cap = 1.0 / (1.0 + (avg_cost > 0 ? internal::crease_cost(e, p.convex_weight) / avg_cost : 0.0));
+          double cap = 1.0 / (1.0 + (avg_cost > 0 ? crease_cost(e, p.convex_weight) / avg_cost : 0.0));
           if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
           add_pair(i, static_cast<std::size_t>(node[h]), cap);
         }
@@ -175,6 +165,7 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   return report;
 }
 
+} // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_BOUNDARY_REFINEMENT_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_BOUNDARY_REFINEMENT_H

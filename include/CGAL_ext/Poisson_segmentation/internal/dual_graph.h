@@ -2,10 +2,10 @@
 // The dual graph of a mesh (faces as nodes, adjacent faces joined) and geodesic distances on it
 // by Dijkstra through Boost.Graph, restricted to a subset of the faces.
 
-#ifndef CGAL_EXT_POISSON_SEGMENTATION_DUAL_GRAPH_H
-#define CGAL_EXT_POISSON_SEGMENTATION_DUAL_GRAPH_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H
 
-#include <CGAL_ext/Poisson_segmentation/internal/mesh_triangles.h>
+#include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -23,6 +23,7 @@
 #include <vector>
 
 namespace CGAL_ext {
+namespace internal {
 
 /// An edge of the dual graph: two faces sharing a mesh edge (border edges have none).
 struct Dual_edge
@@ -52,21 +53,6 @@ struct Dual_graph
   }
 };
 
-namespace internal {
-
-inline std::array<double, 3> sub(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return {{a[0] - b[0], a[1] - b[1], a[2] - b[2]}};
-}
-inline double dot3(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::array<double, 3>& b)
-{
-  return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
-}
-
 // Flips the normals of every shell (vertex-connected, holes closed) that encloses a negative
 // volume, so that concave and convex creases do not depend on the faces' orientation.
 inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::array<double, 3>>& normal)
@@ -93,17 +79,12 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
       for(double& c : normal[f]) c = -c;
 }
 
-} // namespace internal
-
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented.
 template <typename TriangleMesh, typename NamedParameters>
-Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometry& geometry, const NamedParameters& np)
+Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np)
 {
-  using internal::cross;
-  using internal::dot3;
-  using internal::sub;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::size_t n = geometry.faces.size();
@@ -131,7 +112,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometr
     d.normal[f] = nrm;
   }
 
-  internal::orient_normals_outwards(geometry, d.normal);
+  orient_normals_outwards(geometry, d.normal);
 
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;
@@ -158,8 +139,6 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const internal::Mesh_geometr
   return d;
 }
 
-namespace internal {
-
 struct Search_radius_reached
 {};
 
@@ -174,8 +153,6 @@ struct Radius_visitor : boost::default_dijkstra_visitor
     if((*distance)[v] > radius) throw Search_radius_reached();
   }
 };
-
-} // namespace internal
 
 /// Geodesic distances on the dual graph (sum of centroid-to-centroid lengths) from `sources`,
 /// through the faces with `allowed[f]` only; unreached faces get +infinity. With `predecessor`
@@ -206,7 +183,7 @@ inline void geodesic_distances(const Dual_graph& d, const std::vector<std::size_
     if(allowed[s]) starts.push_back(static_cast<Vertex>(s));
   if(starts.empty()) return;
   const auto index = boost::get(boost::vertex_index, d.graph);
-  internal::Radius_visitor visitor;
+  Radius_visitor visitor;
   visitor.distance = &distance;
   visitor.radius = radius;
   try {
@@ -214,7 +191,7 @@ inline void geodesic_distances(const Dual_graph& d, const std::vector<std::size_
         fg, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
         boost::make_iterator_property_map(distance.begin(), index), boost::get(&Dual_edge::length, d.graph), index,
         std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0, visitor);
-  } catch(const internal::Search_radius_reached&) {
+  } catch(const Search_radius_reached&) {
   }
 }
 
@@ -254,6 +231,7 @@ inline std::size_t dual_connected_components(const Dual_graph& d, std::vector<in
   return static_cast<std::size_t>(count);
 }
 
+} // namespace internal
 } // namespace CGAL_ext
 
-#endif // CGAL_EXT_POISSON_SEGMENTATION_DUAL_GRAPH_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H

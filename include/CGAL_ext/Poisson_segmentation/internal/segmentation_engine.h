@@ -1,0 +1,272 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The segmentation's engine: the named parameters read and checked once, then every connected
+// component decomposed (paper section 5), refined (section 6) and cleaned up on its own.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_SEGMENTATION_ENGINE_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_SEGMENTATION_ENGINE_H
+
+#include <CGAL_ext/Poisson_segmentation/internal/boundary_refinement.h>
+#include <CGAL_ext/Poisson_segmentation/internal/core_face.h>
+#include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/gorelick_decomposition.h>
+#include <CGAL_ext/Poisson_segmentation/internal/part_merging.h>
+#include <CGAL_ext/Poisson_segmentation/internal/recursive_decomposition.h>
+#include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
+#include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/statistics.h>
+
+#include <CGAL/Named_function_parameters.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL_ext {
+namespace internal {
+
+// The segmentation's named parameters, with their defaults (some depend on the strategy).
+struct Segmentation_settings
+{
+  Segmentation_method method = defaults::segmentation_method;
+  Decomposition_parameters decomposition;
+  Core_face_selection core_selection = defaults::core_face_selection;
+  double min_part_size = defaults::min_part_size;
+  bool refine = defaults::refine_boundaries;
+  Refinement_parameters refinement;
+  int ring = defaults::signature_ring;
+  double gorelick_fraction = defaults::gorelick_fraction;
+  bool verbose = defaults::verbose;
+};
+
+// Throws `Invalid_input_error` for values out of range.
+template <typename NamedParameters>
+Segmentation_settings read_segmentation_settings(const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  Segmentation_settings s;
+  s.method = choose_parameter(get_parameter(np, internal_np::segmentation_method), defaults::segmentation_method);
+  Decomposition_parameters& dp = s.decomposition;
+  dp.strategy = choose_parameter(get_parameter(np, internal_np::decomposition_strategy), defaults::decomposition_strategy);
+  dp.exit_threshold =
+      choose_parameter(get_parameter(np, internal_np::exit_threshold), defaults::exit_threshold_for(dp.strategy));
+  dp.peak_rule = choose_parameter(get_parameter(np, internal_np::peak_face_rule), defaults::peak_face_rule);
+  dp.stump_boundary_ratio =
+      choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
+  dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
+  s.min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
+  s.refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
+  Refinement_parameters& rp = s.refinement;
+  rp.band = choose_parameter(get_parameter(np, internal_np::refinement_band), defaults::refinement_band);
+  rp.convex_weight =
+      choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
+  rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
+                                              defaults::refinement_edge_length_weighting);
+  s.core_selection = choose_parameter(get_parameter(np, internal_np::core_face_selection),
+                                      defaults::core_face_selection_for(dp.strategy));
+  s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
+  s.gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
+  s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
+
+  if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
+    throw Invalid_input_error("the exit threshold must be in [0, 1]", "exit_threshold");
+  if(!(s.min_part_size >= 0 && s.min_part_size < 1))
+    throw Invalid_input_error("the minimum part size must be in [0, 1)", "min_part_size");
+  if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
+    throw Invalid_input_error("the largest part fraction must be in (0, 1]", "max_part_fraction");
+  if(!(rp.band > 0) || !(rp.convex_weight >= 0))
+    throw Invalid_input_error("the refinement band must be positive", "refinement_band");
+  if(!(s.gorelick_fraction > 0 && s.gorelick_fraction < 1))
+    throw Invalid_input_error("the Gorelick fraction must be in (0, 1)", "gorelick_fraction");
+  return s;
+}
+
+// One connected component as a problem of its own: faces and vertices renumbered in their
+// order, the dual graph's edges kept in their order.
+struct Component_problem
+{
+  Dual_graph dual;
+  Mesh_geometry geometry;
+  std::vector<double> signature;
+};
+
+// `faces` ascending; `local_face` (size n, all n) and `local_vertex` (size of the points) are
+// scratch maps, left as they were found.
+inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const std::vector<double>& signature,
+                              const std::vector<std::size_t>& faces, std::vector<std::size_t>& local_face,
+                              std::vector<std::size_t>& local_vertex, Component_problem& p)
+{
+  const std::size_t m = faces.size(), none = local_face.size();
+  for(std::size_t i = 0; i < m; ++i) local_face[faces[i]] = i;
+  p.geometry = Mesh_geometry();
+  p.geometry.faces.resize(m);
+  p.signature.resize(m);
+  p.dual.centroid.resize(m);
+  p.dual.normal.resize(m);
+  p.dual.area.resize(m);
+  std::vector<std::size_t> used;
+  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  std::vector<Dual_edge> props;
+  for(std::size_t i = 0; i < m; ++i) {
+    const std::size_t f = faces[i];
+    for(std::size_t v : g.faces[f]) {
+      if(local_vertex[v] == 0) {
+        used.push_back(v);
+        p.geometry.points.push_back(g.points[v]);
+        local_vertex[v] = p.geometry.points.size(); // 1-based: 0 is "not seen"
+      }
+      p.geometry.faces[i].push_back(local_vertex[v] - 1);
+    }
+    p.signature[i] = signature[f];
+    p.dual.centroid[i] = d.centroid[f];
+    p.dual.normal[i] = d.normal[f];
+    p.dual.area[i] = d.area[f];
+    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
+      if(local_face[h] == none) return;
+      ends.emplace_back(i, local_face[h]);
+      props.push_back(e);
+    });
+  }
+  p.dual.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m);
+  for(std::size_t v : used) local_vertex[v] = 0;
+  for(std::size_t f : faces) local_face[f] = none;
+}
+
+// The decomposition's log of one component as one verbose line.
+inline std::string describe_cuts(const std::vector<Decomposition_step>& log)
+{
+  std::ostringstream cuts;
+  cuts.precision(3);
+  std::size_t made = 0;
+  for(const Decomposition_step& step : log)
+    if(step.cut) {
+      cuts << (made++ ? ", " : "") << step.w_diff;
+      if(step.extends_part > 0) cuts << " (extends part " << step.extends_part << ")";
+    }
+  std::ostringstream line;
+  line << log.size() << " passes, " << made << " cuts, w_diff " << (made ? cuts.str() : std::string("-"));
+  return line.str();
+}
+
+// Labels 0..k-1 (main part 0) of the faces with `in_component` of a dual graph that may hold
+// other faces; returns k. `local` is -1 outside the component.
+inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g, const std::vector<double>& signature,
+                                     const std::vector<char>& in_component, std::size_t component_faces,
+                                     const Poisson_signature_result& r, const Voxel_regions& regions,
+                                     const Segmentation_settings& s, std::vector<int>& local,
+                                     std::vector<Decomposition_step>& log, Poisson_segmentation_statistics& stats)
+{
+  const std::size_t min_faces = static_cast<std::size_t>(std::ceil(s.min_part_size * component_faces));
+  auto start = std::chrono::steady_clock::now();
+  if(s.method == Segmentation_method::GORELICK)
+    gorelick_decomposition(d, signature, in_component, s.gorelick_fraction, local);
+  else {
+    Decomposition_parameters dp = s.decomposition;
+    dp.core_face = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
+                       ? deepest_voxel_core_face(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
+                                                 in_component)
+                       : max_signature_face(signature, in_component);
+    recursive_decomposition(d, signature, in_component, dp, local, &log);
+  }
+  std::size_t k = merge_small_parts(d, local, min_faces);
+  stats.seconds_decomposition += seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  if(s.refine && k > 1) {
+    for(int part = 1; part < static_cast<int>(k); ++part)
+      stats.refinements.push_back(refine_part_boundary(d, local, part, s.refinement));
+    keep_parts_connected(d, local);
+    k = merge_small_parts(d, local, min_faces);
+  }
+  stats.seconds_refinement += seconds_since(start);
+  return k;
+}
+
+// The labels by face index, every component segmented on its own; labels of different
+// components are disjoint, components numbered largest first, the main part first in each.
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signature_result& r,
+                                    const Segmentation_settings& s, const NamedParameters& np,
+                                    Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log)
+{
+  const Stage_reporter report(s.verbose);
+  auto start = std::chrono::steady_clock::now();
+  const Dual_graph dual = build_dual_graph(tm, r.geometry, np);
+  const std::size_t n = dual.number_of_faces();
+  std::vector<char> real_face(n);
+  for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry.faces[f].size() >= 3;
+  std::vector<int> component;
+  const std::size_t components = dual_connected_components(dual, component, real_face);
+  stats.seconds_dual_graph = seconds_since(start);
+  report("dual graph: ", n, " faces, ", components, " connected components, ", stats.seconds_dual_graph, " s");
+
+  // Components largest first; among equals, the one with the smallest face index.
+  std::vector<std::vector<std::size_t>> faces_of(components);
+  for(std::size_t f = 0; f < n; ++f)
+    if(component[f] >= 0) faces_of[static_cast<std::size_t>(component[f])].push_back(f);
+  std::vector<std::size_t> order(components);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return faces_of[a].size() > faces_of[b].size(); });
+
+  // Several components: each is segmented as its own problem (its faces renumbered in their
+  // order, so ties resolve as on the whole mesh) and costs in proportion to its size, not the
+  // mesh's: a scan in hundreds of pieces stays linear. One component uses the whole mesh's.
+  const bool use_regions = s.method == Segmentation_method::RECURSIVE_POISSON &&
+                           s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
+  const Voxel_regions regions = use_regions ? voxel_regions(r.grid, r.solution.potential) : Voxel_regions();
+  std::vector<std::size_t> local_face(components > 1 ? n : 0, n), local_vertex(components > 1 ? r.geometry.points.size() : 0);
+  Component_problem sub;
+
+  std::vector<int> global(n, -1), local;
+  std::size_t next_label = 0;
+  for(std::size_t c : order) {
+    const bool whole = components == 1;
+    if(!whole) extract_component(dual, r.geometry, r.face_signature, faces_of[c], local_face, local_vertex, sub);
+    const Dual_graph& cd = whole ? dual : sub.dual;
+    std::vector<char> in_component(cd.number_of_faces(), whole ? 0 : 1);
+    if(whole)
+      for(std::size_t f : faces_of[c]) in_component[f] = 1;
+    auto global_face = [&](std::size_t f) { return whole ? f : faces_of[c][f]; };
+
+    std::vector<Decomposition_step> component_log;
+    const std::size_t k = segment_component(cd, whole ? r.geometry : sub.geometry, whole ? r.face_signature : sub.signature,
+                                            in_component, faces_of[c].size(), r, regions, s, local, component_log, stats);
+    stats.decomposition_steps += component_log.size();
+    for(Decomposition_step& step : component_log) {
+      step.core_face = global_face(step.core_face);
+      step.far_face = global_face(step.far_face);
+      step.peak_face = global_face(step.peak_face);
+    }
+    if(s.method == Segmentation_method::RECURSIVE_POISSON)
+      report("decomposition of component ", stats.main_part_labels.size(), " (", faces_of[c].size(), " faces): ",
+             describe_cuts(component_log));
+    if(log) log->insert(log->end(), component_log.begin(), component_log.end());
+    if(s.refine && k > 1) report("refinement of component ", stats.main_part_labels.size(), ": ", k, " parts after merging");
+
+    stats.main_part_labels.push_back(next_label);
+    for(std::size_t f = 0; f < cd.number_of_faces(); ++f)
+      if(in_component[f]) global[global_face(f)] = static_cast<int>(next_label) + local[f];
+    next_label += k;
+  }
+  // Faces without geometry (fewer than 3 vertices) join label 0.
+  for(int& l : global)
+    if(l < 0) l = 0;
+  stats.components = components;
+  stats.parts = (std::max)(next_label, std::size_t(1));
+  report("segmentation: ", stats.parts, " parts; decomposition ", stats.seconds_decomposition, " s, refinement ",
+         stats.seconds_refinement, " s");
+  return global;
+}
+
+} // namespace internal
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_SEGMENTATION_ENGINE_H

@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// What the package's functions report through their `statistics`, `segmentation_statistics`
+// and `decomposition_log` named parameters.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_STATISTICS_H
+#define CGAL_EXT_POISSON_SEGMENTATION_STATISTICS_H
+
+#include <cstddef>
+#include <vector>
+
+namespace CGAL_ext {
+
+/// Filled by the functions that accept the `statistics` named parameter.
+struct Poisson_signature_statistics
+{
+  int grid_size[3] = {0, 0, 0};        ///< voxels along x, y and z
+  double voxel_size = 0;               ///< edge length h of a voxel, in mesh units
+  std::size_t inside_voxels = 0;       ///< voxels whose centre is inside the mesh
+  int solver_iterations = 0;           ///< iterations of the iterative solvers (0 for Cholesky)
+  double solver_relative_residual = 0; ///< ||b - A u|| / ||b|| reached
+  double max_potential = 0;            ///< maximum of U in grid units (h = 1)
+  double seconds_voxelize = 0;         ///< wall-clock time of the voxelization
+  double seconds_solve = 0;            ///< wall-clock time of the Poisson solve
+  double seconds_signature = 0;        ///< wall-clock time of the face signature
+  std::size_t holes_closed = 0;        ///< border cycles closed for the inside test
+  std::size_t border_edges = 0;        ///< edges with a face on one side only
+  std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
+  double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
+};
+
+/// One pass of the decomposition loop (paper Table 1), for logs and the examples.
+struct Decomposition_step
+{
+  std::size_t core_face = 0, far_face = 0, peak_face = 0;
+  std::size_t path_length = 0; ///< faces on the geodesic path core -> far
+  std::size_t high_count = 0;  ///< N1: faces of the path above Otsu's threshold
+  double threshold = 0;        ///< Otsu's threshold, in signature units
+  double w1 = 0, w2 = 0;       ///< mean signature above and below the threshold on the path
+  double w_diff = 0;           ///< |w1 - w2| / max(w1, w2) (Eq. 12)
+  bool cut = false;            ///< faces were cut off the main part
+  int extends_part = 0;        ///< > 0: the cut extends this earlier part (a stump), no new part
+  std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
+  const char* reason = "";     ///< why no part was made
+};
+
+/// What the boundary refinement (paper section 6) did to one part.
+struct Refinement_report
+{
+  int part = 0;                ///< the part's label within its component
+  std::size_t band_faces = 0;  ///< faces of the search region R_S
+  std::size_t moved_to_part = 0, moved_to_main = 0;
+  double flow = 0;             ///< the maximum flow, the cost of the cut
+};
+
+/// Filled by `poisson_segmentation()` through its `segmentation_statistics` named parameter.
+struct Poisson_segmentation_statistics
+{
+  Poisson_signature_statistics signature;      ///< the signature stage
+  std::size_t components = 0;                  ///< connected components segmented
+  std::size_t parts = 0;                       ///< labels written (the return value)
+  std::vector<std::size_t> main_part_labels;   ///< the main part's label, per component (largest first)
+  std::size_t decomposition_steps = 0;         ///< passes of the decomposition loop, all components
+  std::vector<Refinement_report> refinements;  ///< one per refined part
+  double seconds_dual_graph = 0;               ///< building the dual graph
+  double seconds_decomposition = 0;            ///< the coarse decomposition, all components
+  double seconds_refinement = 0;               ///< the graph-cut refinement and the clean-up
+};
+
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_STATISTICS_H

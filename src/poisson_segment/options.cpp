@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "options.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <type_traits>
+
+namespace poisson_segment {
+namespace {
+
+// The help text, its defaults read from the library's.
+std::string usage_text()
+{
+  namespace D = CGAL_ext::defaults;
+  std::ostringstream text;
+  text <<
+    "usage: poisson_segment [options] [MESH]\n"
+    "       poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
+    "\n"
+    "Segments MESH (OFF, OBJ, PLY or STL; non-triangle faces are triangulated, outputs stay per\n"
+    "input face) into parts by the Poisson equation (Pan, Chen and Liu 2009). Without MESH, a\n"
+    "generated torso with five limbs is used.\n"
+    "\n"
+    "segmentation:\n"
+    "  --method poisson|gorelick|sdf  the paper's recursive decomposition (default), Gorelick's 60%\n"
+    "                        baseline, or CGAL's segmentation_via_sdf_values at CGAL's defaults\n"
+    "  --strategy all-branches|paper  test every branch (default) or stop at the first failed test\n"
+    "  --exit-threshold T    w_diff needed to cut a part (default " << D::exit_threshold << "; " << D::paper_exit_threshold << " with --strategy paper)\n"
+    "  --min-part-size F     merge parts under this fraction of the faces (default " << D::min_part_size << ")\n"
+    "  --no-refine           skip the graph-cut boundary refinement\n"
+    "  --band B              refinement band half-width, times sqrt(part area) (default " << D::refinement_band << ")\n"
+    "  --seg FILE            write one 0-based label per line, in the input's face order\n"
+    "\n"
+    "signature:\n"
+    "  --voxelizer aabb|zbuffer|side-of-mesh  inside test (default aabb: ray parity, AABB tree)\n"
+    "  --resolution N        voxels along the longest side of the bounding box (default " << D::voxel_resolution << ")\n"
+    "  --solver multigrid|cg|cholesky  Poisson solver (default multigrid: MG-preconditioned CG)\n"
+    "  --tolerance T         relative residual of the iterative solvers (default " << D::solver_tolerance << ")\n"
+    "  --ring K              k of the k-ring voxel maximum (default " << D::signature_ring << ")\n"
+    "  --signature FILE      write one signature value per line, in the input's face order\n"
+    "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only)\n"
+    "  --signature-only      compute the signature only, no segmentation\n"
+    "\n"
+    "input:\n"
+    "  --refuse-open         refuse an open mesh (by default each hole is closed by a fan of\n"
+    "                        triangles from its centre, for the inside test only)\n"
+    "  --memory-limit GB     refuse a grid whose solve would need more (default 3/4 of the RAM)\n"
+    "  --check               also count self-intersecting face pairs (PMP::self_intersections)\n"
+    "  --json                print one JSON object with counts and stage times on stdout\n"
+    "  --verbose             report each stage on stderr with its time and key numbers\n"
+    "\n"
+    "several meshes (batch mode):\n"
+    "  poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
+    "  --output-dir DIR      write DIR/<name>.seg (and the --formats asked for) per mesh\n"
+    "  --formats LIST        comma-separated from seg, ply, signature (.sig) (default seg)\n"
+    "  --jobs N              meshes segmented at once, on N threads (default 1)\n"
+    "  --summary FILE        one JSON object per mesh and line (default DIR/summary.jsonl), with\n"
+    "                        \"status\": \"ok\" or \"error\" and the reason; --json prints them too\n"
+    "  Progress (mesh i of n, time left) goes to stderr; a bad mesh is reported and skipped.\n"
+    "  --help                print this help\n"
+    "\n"
+    "exit status: 0 success, 1 unreadable or invalid mesh or output (in batch mode: any mesh\n"
+    "failed), 2 usage error\n";
+  return text.str();
+}
+
+
+// A whole number in [lo, hi] or a real number in (lo, hi), the whole of `value`.
+template <typename Number>
+Number parse_number(const std::string& flag, const std::string& value, Number lo, Number hi)
+{
+  constexpr bool whole = std::is_integral<Number>::value;
+  std::size_t used = 0;
+  Number v = 0;
+  try {
+    if constexpr(whole) v = std::stoi(value, &used);
+    else v = std::stod(value, &used);
+  } catch(...) {
+    used = 0;
+  }
+  const bool in_range = whole ? (v >= lo && v <= hi) : (v > lo && v < hi);
+  if(used != value.size() || value.empty() || !in_range)
+    throw Usage_error(flag + (whole ? " takes a whole number from " : " takes a number in (") + std::to_string(lo) +
+                      (whole ? " to " : ", ") + std::to_string(hi) + (whole ? "" : ")") + ", got '" + value + "'");
+  return v;
+}
+
+} // namespace
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "--help" || a == "-h") {
+      std::cout << usage_text();
+      std::exit(0);
+    } else if(a == "--voxelizer") {
+      o.voxelizer_name = value();
+      if(o.voxelizer_name == "aabb") o.voxelizer = CGAL_ext::Voxelizer::AABB_RAY_PARITY;
+      else if(o.voxelizer_name == "zbuffer") o.voxelizer = CGAL_ext::Voxelizer::Z_BUFFER;
+      else if(o.voxelizer_name == "side-of-mesh") o.voxelizer = CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH;
+      else throw Usage_error("--voxelizer takes aabb, zbuffer or side-of-mesh, got '" + o.voxelizer_name + "'");
+    } else if(a == "--solver") {
+      o.solver_name = value();
+      if(o.solver_name == "multigrid") o.solver = CGAL_ext::Poisson_solver::MULTIGRID;
+      else if(o.solver_name == "cg") o.solver = CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT;
+      else if(o.solver_name == "cholesky") o.solver = CGAL_ext::Poisson_solver::CHOLESKY;
+      else throw Usage_error("--solver takes multigrid, cg or cholesky, got '" + o.solver_name + "'");
+    } else if(a == "--resolution") {
+      o.resolution = parse_number<int>(a, value(), 8, 2048);
+    } else if(a == "--ring") {
+      o.ring = parse_number<int>(a, value(), 0, 16);
+    } else if(a == "--tolerance") {
+      o.tolerance = parse_number<double>(a, value(), 0, 1);
+    } else if(a == "--signature") {
+      o.signature_file = value();
+    } else if(a == "--ply") {
+      o.ply_file = value();
+    } else if(a == "--json") {
+      o.json = true;
+    } else if(a == "--seg") {
+      o.seg_file = value();
+    } else if(a == "--signature-only") {
+      o.signature_only = true;
+    } else if(a == "--method") {
+      o.method = value();
+      if(o.method != "poisson" && o.method != "gorelick" && o.method != "sdf")
+        throw Usage_error("--method takes poisson, gorelick or sdf, got '" + o.method + "'");
+    } else if(a == "--strategy") {
+      o.strategy_name = value();
+      if(o.strategy_name == "all-branches") o.strategy = CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
+      else if(o.strategy_name == "paper") o.strategy = CGAL_ext::Decomposition_strategy::PAPER;
+      else throw Usage_error("--strategy takes all-branches or paper, got '" + o.strategy_name + "'");
+    } else if(a == "--exit-threshold") {
+      o.exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--min-part-size") {
+      o.min_part_size = parse_number<double>(a, value(), -1e-300, 1);
+    } else if(a == "--band") {
+      o.band = parse_number<double>(a, value(), 0, 1e6);
+    } else if(a == "--no-refine") {
+      o.refine = false;
+    } else if(a == "--refuse-open") {
+      o.refuse_open = true;
+    } else if(a == "--memory-limit") {
+      o.memory_limit = parse_number<double>(a, value(), 0, 1e9) * 1e9;
+    } else if(a == "--check") {
+      o.check = true;
+    } else if(a == "--verbose") {
+      o.verbose = true;
+    } else if(a == "--output-dir") {
+      o.output_dir = value();
+    } else if(a == "--summary") {
+      o.summary_file = value();
+    } else if(a == "--formats") {
+      o.formats.clear();
+      std::stringstream list(value());
+      for(std::string f; std::getline(list, f, ',');) {
+        if(f != "seg" && f != "ply" && f != "signature")
+          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, got '" + f + "'");
+        o.formats.insert(f);
+      }
+    } else if(a == "--jobs") {
+      o.jobs = parse_number<int>(a, value(), 1, 1024);
+    } else if(!a.empty() && a[0] == '-') {
+      throw Usage_error("unknown option " + a);
+    } else {
+      o.inputs.push_back(a);
+    }
+  }
+  // One folder alone is batch mode only with --output-dir (else it is refused as not a mesh).
+  o.batch = o.inputs.size() > 1 || !o.output_dir.empty();
+  if(o.batch) {
+    if(o.output_dir.empty()) throw Usage_error("several meshes or a folder need --output-dir");
+    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty())
+      throw Usage_error("--seg, --ply and --signature name one mesh's outputs; with several meshes use --output-dir and --formats");
+    if(o.inputs.empty()) throw Usage_error("--output-dir needs meshes or folders to read");
+  } else {
+    if(o.jobs != 1 || !o.summary_file.empty()) throw Usage_error("--jobs and --summary are for several meshes (with --output-dir)");
+    if(!o.inputs.empty()) o.mesh = o.inputs[0];
+  }
+  return o;
+}
+
+double exit_threshold(const Options& o)
+{
+  return o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(o.strategy);
+}
+
+std::string message_with_flag(const std::exception& e)
+{
+  // The library names its named parameters; the tool knows which of its flags sets each.
+  static const std::map<std::string, std::string> flag = {
+      {"voxel_resolution", "--resolution"},    {"memory_limit", "--memory-limit"},
+      {"close_holes", "--refuse-open"},        {"signature_ring", "--ring"},
+      {"solver_tolerance", "--tolerance"},     {"exit_threshold", "--exit-threshold"},
+      {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"}};
+  const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
+  if(invalid == nullptr) return e.what();
+  const auto found = flag.find(invalid->parameter());
+  return found == flag.end() ? std::string(e.what()) : std::string(e.what()) + " (option " + found->second + ")";
+}
+
+} // namespace poisson_segment

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// poisson_segment's command line: the options with the library's defaults, their parsing, and
+// the flag that sets each of the library's named parameters.
+
+#ifndef CGAL_EXT_POISSON_SEGMENT_OPTIONS_H
+#define CGAL_EXT_POISSON_SEGMENT_OPTIONS_H
+
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace poisson_segment {
+
+/// A command line the tool cannot run: exit status 2.
+struct Usage_error : std::runtime_error
+{
+  using std::runtime_error::runtime_error;
+};
+
+/// The command line, parsed.
+struct Options
+{
+  std::string mesh;
+  int resolution = CGAL_ext::defaults::voxel_resolution;
+  CGAL_ext::Voxelizer voxelizer = CGAL_ext::defaults::voxelizer;
+  std::string voxelizer_name = "aabb";
+  CGAL_ext::Poisson_solver solver = CGAL_ext::defaults::poisson_solver;
+  std::string solver_name = "multigrid";
+  double tolerance = CGAL_ext::defaults::solver_tolerance;
+  int ring = CGAL_ext::defaults::signature_ring;
+  std::string signature_file, ply_file, seg_file;
+  bool json = false;
+  bool signature_only = false;
+  std::string method = "poisson";
+  CGAL_ext::Decomposition_strategy strategy = CGAL_ext::defaults::decomposition_strategy;
+  std::string strategy_name = "all-branches";
+  double exit_threshold = -1; // the strategy's default (`defaults::exit_threshold_for`)
+  double min_part_size = CGAL_ext::defaults::min_part_size;
+  double band = CGAL_ext::defaults::refinement_band;
+  bool refine = CGAL_ext::defaults::refine_boundaries;
+  bool refuse_open = false;
+  double memory_limit = CGAL_ext::defaults::memory_limit();
+  bool check = false;
+  bool verbose = false;
+  // Batch mode: several inputs or a folder, with --output-dir.
+  std::vector<std::string> inputs;
+  bool batch = false;
+  std::string output_dir, summary_file;
+  std::set<std::string> formats = {"seg"};
+  int jobs = 1;
+};
+
+/// Parses the command line; throws `Usage_error`. `--help` prints the usage and exits.
+Options parse(int argc, char** argv);
+
+/// The exit threshold in force: the option, or the strategy's default.
+double exit_threshold(const Options& o);
+
+/// An error's message, with the flag that changes the outcome where the library names a
+/// named parameter (`Invalid_input_error::parameter()`).
+std::string message_with_flag(const std::exception& e);
+
+} // namespace poisson_segment
+
+#endif // CGAL_EXT_POISSON_SEGMENT_OPTIONS_H

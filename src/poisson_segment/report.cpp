@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "report.h"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+namespace poisson_segment {
+
+std::string mesh_name(const Options& o) { return o.mesh.empty() ? std::string("generated shape") : o.mesh; }
+
+tools::Json_object json_report(const Options& o, const Mesh_result& r)
+{
+  const auto& sig = r.statistics.signature;
+  const auto& stats = r.statistics;
+  tools::Json_object j;
+  j.add("mesh", o.mesh.empty() ? "generated:torso+5 limbs" : o.mesh)
+      .add("faces", r.faces)
+      .add("triangles", r.triangles)
+      .add("vertices", r.vertices)
+      .add("method", o.signature_only ? "signature" : o.method);
+  if(!o.signature_only) j.add("parts", r.parts);
+  if(o.method == "poisson" && !o.signature_only)
+    j.add("strategy", o.strategy_name).add("components", stats.components).add("decomposition_steps", stats.decomposition_steps);
+  j.add("resolution", o.resolution)
+      .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
+      .add("voxel_size", sig.voxel_size)
+      .add("inside_voxels", sig.inside_voxels)
+      .add("voxelizer", o.voxelizer_name)
+      .add("solver", o.solver_name)
+      .add("solver_iterations", sig.solver_iterations)
+      .add("solver_relative_residual", sig.solver_relative_residual)
+      .add("ring", o.ring)
+      .add("max_signature", r.max_signature)
+      .add("max_potential", sig.max_potential)
+      .add("zero_signature_faces", sig.zero_signature_faces)
+      .add("holes_closed", sig.holes_closed)
+      .add("border_edges", sig.border_edges)
+      .add("estimated_memory_bytes", static_cast<long long>(sig.estimated_bytes));
+  tools::Json_object repairs;
+  repairs.add("merged_points", r.repairs.merged_points)
+      .add("polygons_triangulated", r.repairs.polygons_split)
+      .add("degenerate_faces", r.repairs.degenerate_faces)
+      .add("duplicate_faces", r.repairs.duplicate_faces)
+      .add("non_manifold_points_split", r.repairs.points_split)
+      .add("reoriented", r.repairs.reoriented);
+  j.add("repairs", repairs);
+  if(o.check) j.add("self_intersections", r.self_intersections);
+  tools::Json_object seconds;
+  seconds.add("total", r.seconds_total)
+      .add("read", r.seconds_read)
+      .add("voxelize", sig.seconds_voxelize)
+      .add("solve", sig.seconds_solve)
+      .add("signature", sig.seconds_signature)
+      .add("dual_graph", stats.seconds_dual_graph)
+      .add("decomposition", stats.seconds_decomposition)
+      .add("refinement", stats.seconds_refinement);
+  if(o.method == "sdf") seconds.add("sdf_values", r.seconds_sdf_values).add("sdf_segmentation", r.seconds_sdf_segmentation);
+  seconds.add("write", r.seconds_write);
+  return j.add("seconds", seconds);
+}
+
+std::string text_report(const Options& o, const Mesh_result& r)
+{
+  std::ostringstream t;
+  t << (o.mesh.empty() ? std::string("generated torso with 5 limbs") : o.mesh) << ": " << r.faces << " faces, ";
+  if(o.signature_only)
+    t << r.statistics.signature.inside_voxels << " inside voxels, signature in [0, " << r.max_signature << "]";
+  else
+    t << r.parts << " parts (" << o.method << ")";
+  t << ", " << r.seconds_total << " s";
+  return t.str();
+}
+
+void print_notes(const Options& o, const Mesh_result& r)
+{
+  const std::string name = mesh_name(o);
+  const auto& sig = r.statistics.signature;
+  auto note = [&](std::size_t count, const std::string& what) {
+    if(count > 0) std::cerr << "poisson_segment: note: " << name << ": " << count << ' ' << what << '\n';
+  };
+  note(r.repairs.merged_points, "vertices at the position of another merged");
+  note(r.repairs.degenerate_faces, "faces with fewer than 3 distinct vertices dropped (labelled as a neighbour)");
+  note(r.repairs.duplicate_faces, "duplicate faces dropped (labelled as their twin)");
+  note(r.repairs.points_split, "vertices split where the surface is not manifold");
+  note(sig.holes_closed, "holes closed for the inside test");
+  note(r.self_intersections, "pairs of faces intersect (their overlap counts as inside)");
+  // U of a ball of r voxels peaks at r^2/6: under 0.75, nothing is 5 voxels across (the
+  // thinnest PSB meshes, glasses, reach 0.8 at the default resolution).
+  if(sig.inside_voxels > 0 && sig.max_potential < 0.75)
+    std::cerr << "poisson_segment: warning: " << name << ": the shape is at most "
+              << static_cast<int>(std::ceil(2 * std::sqrt(6 * sig.max_potential) - 1e-9))
+              << " voxels across at its thickest, too few for a meaningful signature; raise --resolution\n";
+  if(sig.zero_signature_faces * 100 > r.triangles)
+    std::cerr << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of " << r.triangles
+              << " faces are thinner than a voxel (signature 0); raise --resolution\n";
+}
+
+} // namespace poisson_segment

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+
+#include "segment_mesh.h"
+
+#include <tools/colours.h>
+#include <tools/output_files.h>
+#include <tools/per_face_files.h>
+#include <tools/sdf_segmentation.h>
+#include <tools/stopwatch.h>
+
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+
+#include <algorithm>
+#include <array>
+#include <iterator>
+#include <utility>
+#include <vector>
+
+namespace poisson_segment {
+
+Mesh_result segment_mesh(const Options& o)
+{
+  const tools::Stopwatch clock;
+  tools::Input_mesh in = o.mesh.empty() ? tools::generated_input_mesh() : tools::read_input_mesh(o.mesh);
+  Mesh_result result;
+  result.seconds_read = clock.seconds();
+  using Face = tools::Mesh::Face_index;
+  namespace P = CGAL_ext::parameters;
+  const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
+                            P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
+                            P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose);
+
+  CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
+  std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
+  std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
+  if(o.signature_only || !o.signature_file.empty() || o.method != "sdf") {
+    auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
+    if(o.signature_only || o.method == "sdf") {
+      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_np | P::statistics(&stats.signature));
+    } else {
+      auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
+      result.parts = CGAL_ext::poisson_segmentation(
+          in.mesh, label_map,
+          signature_np |
+              P::segmentation_method(o.method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
+                                                            : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
+              P::decomposition_strategy(o.strategy) | P::exit_threshold(exit_threshold(o)) |
+              P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
+              P::segmentation_statistics(&stats) | P::signature_map(signature_map));
+      for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
+    }
+    for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
+  }
+  if(o.method == "sdf" && !o.signature_only) {
+    tools::Sdf_segmentation sdf = tools::sdf_segmentation(in.mesh);
+    result.parts = sdf.parts;
+    result.seconds_sdf_values = sdf.seconds_sdf_values;
+    result.seconds_sdf_segmentation = sdf.seconds_segmentation;
+    triangle_label = std::move(sdf.labels);
+  }
+
+  const std::vector<double> signature = tools::per_input_face_mean(in, triangle_signature);
+  const std::vector<std::size_t> label = tools::per_input_face_label(in, triangle_label);
+  result.max_signature = signature.empty() ? 0.0 : *std::max_element(signature.begin(), signature.end());
+
+  const tools::Stopwatch write_clock;
+  tools::Output_files files;
+  if(!o.signature_file.empty()) tools::stage_signature(files, o.signature_file, signature);
+  if(!o.seg_file.empty() && !o.signature_only) tools::stage_segmentation(files, o.seg_file, label);
+  if(!o.ply_file.empty()) {
+    std::vector<std::array<unsigned char, 3>> colour(signature.size());
+    for(std::size_t f = 0; f < signature.size(); ++f)
+      colour[f] = o.signature_only ? tools::heat_colour(result.max_signature > 0 ? signature[f] / result.max_signature : 0)
+                                   : tools::label_colour(label[f]);
+    tools::write_coloured_ply(files, o.ply_file, in, colour);
+  }
+  files.commit();
+  result.seconds_write = write_clock.seconds();
+  result.seconds_total = clock.seconds();
+  if(o.check) {
+    std::vector<std::pair<Face, Face>> pairs;
+    CGAL::Polygon_mesh_processing::self_intersections(in.mesh, std::back_inserter(pairs));
+    result.self_intersections = pairs.size();
+  }
+  result.faces = in.polygons.size();
+  result.triangles = in.mesh.number_of_faces();
+  result.vertices = in.points.size();
+  result.repairs = in.repairs;
+  return result;
+}
+
+} // namespace poisson_segment

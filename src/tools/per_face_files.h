@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Per-face files of the tools, in the input's face order: the benchmark's .seg (one label per
+// line), the signature (.sig, one value per line) and a PLY coloured per face.
+
+#ifndef CGAL_EXT_TOOLS_PER_FACE_FILES_H
+#define CGAL_EXT_TOOLS_PER_FACE_FILES_H
+
+#include <tools/input_mesh.h>
+#include <tools/output_files.h>
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace tools {
+
+/// Reads a segmentation in the benchmark's .seg format: one 0-based label per line, `faces` of
+/// them; throws std::runtime_error with the reason otherwise.
+std::vector<std::size_t> read_segmentation(const std::string& path, std::size_t faces);
+
+/// A .seg file of `labels`, staged in `files`.
+void stage_segmentation(Output_files& files, const std::string& path, const std::vector<std::size_t>& labels);
+
+/// A signature file of `values` (10 significant digits), staged in `files`.
+void stage_signature(Output_files& files, const std::string& path, const std::vector<double>& values);
+
+/// An ASCII PLY of the input polygons with one colour per face, staged in `files`.
+void write_coloured_ply(Output_files& files, const std::string& path, const Input_mesh& in,
+                               const std::vector<std::array<unsigned char, 3>>& colour);
+
+} // namespace tools
+
+#endif // CGAL_EXT_TOOLS_PER_FACE_FILES_H
