@@ -26,7 +26,7 @@ int main(int argc, char** argv)
 {
   const std::string path = argc > 1 ? argv[1] : CGAL_EXT_DEFAULT_MESH;
   const std::string output = argc > 2 ? argv[2] : "potential.ply";
-  const int resolution = argc > 3 ? std::stoi(argv[3]) : 64;
+  const int resolution = argc > 3 ? std::stoi(argv[3]) : CGAL_ext::defaults::voxel_resolution;
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(path, mesh)) {
     std::cerr << "cannot read " << path << '\n';

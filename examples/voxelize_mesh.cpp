@@ -22,7 +22,7 @@ namespace P = CGAL_ext::parameters;
 int main(int argc, char** argv)
 {
   const std::string path = argc > 1 ? argv[1] : CGAL_EXT_DEFAULT_MESH;
-  const int resolution = argc > 2 ? std::stoi(argv[2]) : 64;
+  const int resolution = argc > 2 ? std::stoi(argv[2]) : CGAL_ext::defaults::voxel_resolution;
   Mesh mesh;
   if(!CGAL::IO::read_polygon_mesh(path, mesh) || mesh.is_empty() || !CGAL::is_triangle_mesh(mesh)) {
     std::cerr << "voxelize_mesh: cannot read a triangle mesh from " << path << '\n';

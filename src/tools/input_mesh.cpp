@@ -18,10 +18,6 @@
 
 namespace tools {
 
-/// The triangles of a polygon soup, in order, with what reading them repaired: vertices with
-/// equal coordinates merged, polygons fanned into triangles, repeated vertices removed, faces
-/// with fewer than 3 distinct vertices and repeats of an earlier face dropped. Throws
-/// std::runtime_error for an empty soup, non-finite coordinates or out-of-range indices.
 std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const std::string& name)
 {
   if(in.polygons.empty()) throw std::runtime_error(name + ": the mesh has no faces");
@@ -94,7 +90,6 @@ std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const s
   return triangles;
 }
 
-/// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
 void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
 {
   std::vector<Point> points = in.points;
@@ -110,8 +105,6 @@ void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangl
     throw std::runtime_error(name + ": the faces do not form a valid surface");
 }
 
-/// Reads OFF, OBJ, PLY or STL (by extension) through CGAL's IO; throws std::runtime_error with a
-/// one-line reason on a missing, unreadable, empty or invalid file.
 Input_mesh read_input_mesh(const std::string& path)
 {
   namespace fs = std::filesystem;

@@ -32,12 +32,6 @@ private:
 
 } // namespace
 
-/// An empty string when the PLY header in `is` is well formed enough for CGAL's reader and
-/// its element counts fit in `size` bytes (every element takes at least 2), else the reason.
-/// CGAL 5.5's PLY reader indexes past its element list on a `property` line that comes before
-/// any `element` line, dereferences null on vertex coordinates that are not float or double
-/// (both found by the fuzzer), and allocates what the header announces before reading, so such
-/// headers never reach it. Reads the header only; the caller rewinds the stream.
 std::string ply_header_problem(std::istream& is, std::uintmax_t size)
 {
   std::string line;
@@ -79,11 +73,6 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
   return "a PLY header without end_header";
 }
 
-/// Reads an ASCII OFF file ([ST][C][N][4]OFF, comments, colours and normals ignored) into a
-/// polygon soup; returns the reason on malformed input, "binary" for OFF BINARY (left to CGAL).
-/// Our own reader because CGAL 5.5's OFF scanner, fed mutated files, reads past a colour
-/// buffer, sizes a face by an unchecked count and converts negative indices out of range (all
-/// found by the fuzzer).
 std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
                                   std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
 {
@@ -161,9 +150,6 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
   return "";
 }
 
-/// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
-/// opened in binary mode, into `points` and `polygons`; returns "" or the reason. ASCII OFF is
-/// read by `read_ascii_off()`, PLY headers are checked first, the rest is CGAL's readers.
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {

@@ -15,6 +15,7 @@ Output_files::~Output_files()
 {
   for(const auto& f : m_staged) std::remove(f.second.c_str());
 }
+
 void Output_files::stage(const std::string& path, const std::function<void(std::ostream&)>& write)
 {
   namespace fs = std::filesystem;
@@ -28,6 +29,7 @@ void Output_files::stage(const std::string& path, const std::function<void(std::
   out.flush();
   if(!out) throw std::runtime_error(path + ": writing failed (" + std::strerror(errno) + ")");
 }
+
 void Output_files::commit()
 {
   for(std::size_t i = 0; i < m_staged.size(); ++i)
@@ -38,7 +40,7 @@ void Output_files::commit()
     }
   m_staged.clear();
 }
-/// Writes one file through `write` atomically (see `Output_files`).
+
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write)
 {
   Output_files files;

@@ -8,8 +8,6 @@
 
 namespace tools {
 
-/// Reads a segmentation in the benchmark's .seg format: one 0-based label per line, `faces` of
-/// them; throws std::runtime_error with the reason otherwise.
 std::vector<std::size_t> read_segmentation(const std::string& path, std::size_t faces)
 {
   std::ifstream in(path);
@@ -50,7 +48,6 @@ void stage_signature(Output_files& files, const std::string& path, const std::ve
   });
 }
 
-/// An ASCII PLY of the input polygons with one colour per face, staged in `files`.
 void write_coloured_ply(Output_files& files, const std::string& path, const Input_mesh& in,
                                const std::vector<std::array<unsigned char, 3>>& colour)
 {
