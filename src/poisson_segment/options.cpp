@@ -7,6 +7,8 @@
 #include <map>
 #include <sstream>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 namespace poisson_segment {
 namespace {
@@ -88,6 +90,19 @@ Number parse_number(const std::string& flag, const std::string& value, Number lo
   return v;
 }
 
+// The value named `name` among `choices`, e.g. "--solver takes multigrid, cg or cholesky".
+template <typename Value>
+Value parse_choice(const std::string& flag, const std::string& name,
+                   const std::vector<std::pair<std::string, Value>>& choices)
+{
+  std::string names;
+  for(std::size_t i = 0; i < choices.size(); ++i) {
+    if(choices[i].first == name) return choices[i].second;
+    names += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i].first;
+  }
+  throw Usage_error(flag + " takes " + names + ", got '" + name + "'");
+}
+
 } // namespace
 
 Options parse(int argc, char** argv)
@@ -104,16 +119,16 @@ Options parse(int argc, char** argv)
       std::exit(0);
     } else if(a == "--voxelizer") {
       o.voxelizer_name = value();
-      if(o.voxelizer_name == "aabb") o.voxelizer = CGAL_ext::Voxelizer::AABB_RAY_PARITY;
-      else if(o.voxelizer_name == "zbuffer") o.voxelizer = CGAL_ext::Voxelizer::Z_BUFFER;
-      else if(o.voxelizer_name == "side-of-mesh") o.voxelizer = CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH;
-      else throw Usage_error("--voxelizer takes aabb, zbuffer or side-of-mesh, got '" + o.voxelizer_name + "'");
+      o.voxelizer = parse_choice<CGAL_ext::Voxelizer>(a, o.voxelizer_name,
+                                 {{"aabb", CGAL_ext::Voxelizer::AABB_RAY_PARITY},
+                                  {"zbuffer", CGAL_ext::Voxelizer::Z_BUFFER},
+                                  {"side-of-mesh", CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH}});
     } else if(a == "--solver") {
       o.solver_name = value();
-      if(o.solver_name == "multigrid") o.solver = CGAL_ext::Poisson_solver::MULTIGRID;
-      else if(o.solver_name == "cg") o.solver = CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT;
-      else if(o.solver_name == "cholesky") o.solver = CGAL_ext::Poisson_solver::CHOLESKY;
-      else throw Usage_error("--solver takes multigrid, cg or cholesky, got '" + o.solver_name + "'");
+      o.solver = parse_choice<CGAL_ext::Poisson_solver>(a, o.solver_name,
+                              {{"multigrid", CGAL_ext::Poisson_solver::MULTIGRID},
+                               {"cg", CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT},
+                               {"cholesky", CGAL_ext::Poisson_solver::CHOLESKY}});
     } else if(a == "--resolution") {
       o.resolution = parse_number<int>(a, value(), 8, 2048);
     } else if(a == "--ring") {
@@ -136,9 +151,9 @@ Options parse(int argc, char** argv)
         throw Usage_error("--method takes poisson, gorelick or sdf, got '" + o.method + "'");
     } else if(a == "--strategy") {
       o.strategy_name = value();
-      if(o.strategy_name == "all-branches") o.strategy = CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
-      else if(o.strategy_name == "paper") o.strategy = CGAL_ext::Decomposition_strategy::PAPER;
-      else throw Usage_error("--strategy takes all-branches or paper, got '" + o.strategy_name + "'");
+      o.strategy = parse_choice<CGAL_ext::Decomposition_strategy>(a, o.strategy_name,
+                                {{"all-branches", CGAL_ext::Decomposition_strategy::ALL_BRANCHES},
+                                 {"paper", CGAL_ext::Decomposition_strategy::PAPER}});
     } else if(a == "--exit-threshold") {
       o.exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
     } else if(a == "--min-part-size") {
@@ -205,7 +220,7 @@ std::string message_with_flag(const std::exception& e)
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());
-  return found == flag.end() ? std::string(e.what()) : std::string(e.what()) + " (option " + found->second + ")";
+  return found == flag.end() ? std::string(e.what()) : std::string(e.what()) + " [option " + found->second + "]";
 }
 
 } // namespace poisson_segment
