@@ -56,7 +56,7 @@ const char* const usage_text =
     "  --manifest FILE       MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)\n"
     "  --resolution N, --exit-threshold T, --min-part-size F, --band B, --no-refine,\n"
     "  --max-part-fraction F, --edge-length-weighting, --last-high-peak,\n"
-    "  --core max-signature|deepest-voxel, --stump-ratio R\n"
+    "  --core max-signature|deepest-voxel, --stump-ratio R, --mesh-axes, --voxel-maximum\n"
     "                        parameters of poisson and paper (defaults: the library's)\n";
 
 const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
@@ -72,7 +72,8 @@ struct Options
   int resolution = CGAL_ext::defaults::voxel_resolution;
   double exit_threshold = -1, min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
   double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
-  bool refine = CGAL_ext::defaults::refine_boundaries;
+  bool refine = CGAL_ext::defaults::refine_boundaries, mesh_axes = false;
+  bool voxel_maximum = false;
   bool edge_length_weighting = CGAL_ext::defaults::refinement_edge_length_weighting, last_high = false;
   std::string core; // empty: the strategy's default
   double stump_ratio = CGAL_ext::defaults::stump_boundary_ratio;
@@ -142,6 +143,8 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
     CGAL_ext::poisson_segmentation(
         in.mesh, label_map,
         P::voxel_resolution(o.resolution) |
+            P::principal_frame(!o.mesh_axes && CGAL_ext::defaults::principal_frame_for(strategy)) |
+            P::interpolated_signature(!o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(strategy)) |
             P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                         : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
             P::decomposition_strategy(strategy) |
@@ -214,6 +217,8 @@ int main(int argc, char** argv)
       else if(a == "--band") o.band = std::stod(value());
       else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
       else if(a == "--no-refine") o.refine = false;
+      else if(a == "--mesh-axes") o.mesh_axes = true;
+      else if(a == "--voxel-maximum") o.voxel_maximum = true;
       else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
       else if(a == "--core") o.core = value();
       else if(a == "--stump-ratio") o.stump_ratio = std::stod(value());

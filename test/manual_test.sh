@@ -13,7 +13,8 @@ for figure in "$source"/doc/figures/*.png; do
   test -s "$html/$name" || { echo "FAIL: $name not copied into the manual"; fail=1; }
 done
 reference="$html/group__PkgPoissonSegmentationRef.html"
-for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ring maximum_voxels close_holes \
+for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ring principal_frame interpolated_signature \
+         maximum_voxels close_holes \
          memory_limit verbose statistics segmentation_method decomposition_strategy exit_threshold \
          core_face_selection peak_face_rule stump_boundary_ratio min_part_size max_part_fraction refine_boundaries \
          refinement_band refinement_convex_weight refinement_edge_length_weighting gorelick_fraction \

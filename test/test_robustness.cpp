@@ -11,6 +11,8 @@
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
+#include <cmath>
+
 #include <limits>
 #include <set>
 
@@ -59,12 +61,12 @@ Mesh with_hole(const Mesh& m, const std::array<double, 3>& direction, std::vecto
   return open;
 }
 
-CGAL_ext::Poisson_signature_statistics signature_statistics(const Mesh& m)
+CGAL_ext::Poisson_signature_statistics signature_statistics(const Mesh& m, bool principal_frame = true)
 {
   Mesh copy = m;
   auto w = copy.add_property_map<Mesh::Face_index, double>("f:w", 0).first;
   CGAL_ext::Poisson_signature_statistics s;
-  CGAL_ext::poisson_shape_signature(copy, w, P::statistics(&s));
+  CGAL_ext::poisson_shape_signature(copy, w, P::statistics(&s) | P::principal_frame(principal_frame));
   return s;
 }
 
@@ -109,8 +111,12 @@ TEST(Robustness, ARealOpenMeshIsClosedLikeItsHole)
   const auto stats = signature_statistics(mushroom);
   EXPECT_EQ(stats.holes_closed, 1u);
   // Open at the bottom of its stem: closed, the stem is solid, nothing is thinner than a voxel.
-  EXPECT_GT(stats.inside_voxels, 40000u);
+  const auto along_mesh_axes = signature_statistics(mushroom, false);
+  EXPECT_GT(along_mesh_axes.inside_voxels, 40000u);
   EXPECT_EQ(stats.zero_signature_faces, 0u);
+  // The grid in the principal frame holds the same volume.
+  auto volume = [](const CGAL_ext::Poisson_signature_statistics& s) { return s.inside_voxels * std::pow(s.voxel_size, 3); };
+  EXPECT_NEAR(volume(stats), volume(along_mesh_axes), 0.03 * volume(along_mesh_axes));
 }
 
 TEST(Robustness, OrientationDoesNotMatter)

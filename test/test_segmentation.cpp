@@ -25,13 +25,6 @@ std::vector<std::size_t> known_labels(const tools::Triangle_soup& soup)
   return std::vector<std::size_t>(soup.labels.begin(), soup.labels.end());
 }
 
-Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
-{
-  Mesh r = m;
-  CGAL::Polygon_mesh_processing::transform(t, r);
-  return r;
-}
-
 // Boundary between labels: total shared-edge length and mean signed crease measure
 // (+(1 - cos) on concave edges, -(1 - cos) on convex ones).
 std::pair<double, double> boundary_measure(const CGAL_ext::internal::Dual_graph& d, const std::vector<std::size_t>& label)
@@ -153,23 +146,56 @@ TEST(Segmentation, ConsistentUnderRigidMotionScaleAndShear)
   }
 }
 
-TEST(Segmentation, ConsistentOnRealMeshesUnderRotation)
+TEST(Segmentation, SamePartsOnRealMeshesUnderRotationAndTranslation)
 {
-  // Real meshes make discrete choices (which branch is cut first, where f_p falls) that a
-  // rotation of the grid can flip; the bound says the segmentations stay largely the same
-  // (one segment against the elephant's parts scores about 0.5).
+  // The grid lies in the shape's principal frame: a turned or moved copy gets the same grid up
+  // to rounding, so the same parts (in the mesh's own axes, PAPER's, rotations flipped 0.15 of
+  // the answer on average over the PSB).
   for(const char* name : {"elephant.off", "dino.off", "camel.off"}) {
     Mesh m;
     REQUIRE_SAMPLE_MESH(name, m);
-    const auto reference = segment(m);
-    for(double angle : {0.5, 1.2}) {
-      const double c = std::cos(angle), s = std::sin(angle);
-      const auto labels = segment(transformed(m, Kernel::Aff_transformation_3(c, 0, s, 0, 1, 0, -s, 0, c)));
-      EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.25) << name << " rotated by " << angle;
+    std::size_t parts = 0;
+    const auto reference = segment(m, &parts);
+    const std::vector<std::pair<const char*, Kernel::Aff_transformation_3>> motions = {
+        {"about y by 0.5", rotation_about(0, 1, 0, 0.5)},
+        {"about (1, 2, 3) by 1.2", rotation_about(1, 2, 3, 1.2)},
+        {"about (-3, 1, 1) by 2.9", rotation_about(-3, 1, 1, 2.9)},
+        {"translation", Kernel::Aff_transformation_3(CGAL::TRANSLATION, Kernel::Vector_3(3.5, -1.25, 0.5))}};
+    for(const auto& motion : motions) {
+      std::size_t moved_parts = 0;
+      const auto labels = segment(transformed(m, motion.second), &moved_parts);
+      EXPECT_EQ(moved_parts, parts) << name << " " << motion.first;
+      EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.02) << name << " " << motion.first;
     }
     const auto scaled = segment(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, 2.0)));
     EXPECT_EQ(scaled, reference) << name; // a power-of-two scale changes nothing at all
   }
+}
+
+TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  const Mesh turned = transformed(m, rotation_about(2, -1, 1, 0.8));
+  auto statistics = [](const Mesh& mesh, bool frame) {
+    CGAL_ext::Poisson_signature_statistics s;
+    std::vector<double> w(mesh.number_of_faces());
+    CGAL_ext::poisson_shape_signature(mesh, CGAL::make_property_map(w), P::principal_frame(frame) | P::statistics(&s));
+    return s;
+  };
+  const auto a = statistics(m, true), b = statistics(turned, true);
+  for(int i = 0; i < 3; ++i) EXPECT_EQ(a.grid_size[i], b.grid_size[i]);
+  EXPECT_NEAR(double(a.inside_voxels), double(b.inside_voxels), 1e-3 * a.inside_voxels);
+  // Along the mesh's own axes the turned copy's box, and so its grid, is another.
+  const auto c = statistics(m, false), d = statistics(turned, false);
+  EXPECT_NE(c.grid_size[0] * 10000 + c.grid_size[1] * 100 + c.grid_size[2],
+            d.grid_size[0] * 10000 + d.grid_size[1] * 100 + d.grid_size[2]);
+  // The paper's strategy voxelizes the mesh's bounding box, as the paper does.
+  CGAL_ext::Poisson_segmentation_statistics paper;
+  std::vector<std::size_t> labels(m.number_of_faces());
+  CGAL_ext::poisson_segmentation(
+      m, CGAL::make_property_map(labels), P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER) | P::segmentation_statistics(&paper));
+  for(int i = 0; i < 3; ++i) EXPECT_EQ(paper.signature.grid_size[i], c.grid_size[i]);
 }
 
 TEST(Segmentation, Deterministic)
@@ -243,15 +269,17 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
   // faces are set to 0 by hand and the stages run on that signature.
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   Mesh m = to_mesh(soup);
-  auto w = m.add_property_map<Mesh::Face_index, double>("f:w", 0.0).first;
-  CGAL_ext::poisson_shape_signature(m, w);
+  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values());
   std::vector<double> signature;
-  for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : w[f]);
-  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-  const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : r.face_signature[f.idx()]);
+  const auto dual = CGAL_ext::internal::build_dual_graph(m, r.geometry, CGAL::parameters::default_values());
   const std::vector<char> all(signature.size(), 1);
   std::vector<int> label;
   CGAL_ext::internal::Decomposition_parameters p;
+  // The default core face (Eq. 10's lands on a junction spike of these shapes, see the README).
+  p.core_face = CGAL_ext::internal::deepest_voxel_core_face(
+      dual, r.geometry, r.grid, r.solution.potential, CGAL_ext::internal::voxel_regions(r.grid, r.solution.potential),
+      CGAL_ext::defaults::signature_ring, signature, all);
   CGAL_ext::internal::recursive_decomposition(dual, signature, all, p, label);
   std::size_t parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
   for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::internal::refine_part_boundary(dual, label, part, {});

@@ -3,6 +3,9 @@
 
 #include "test_support.h"
 
+#include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
+#include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
+#include <CGAL_ext/Poisson_segmentation/voxelize.h>
 #include <CGAL_ext/poisson_shape_signature.h>
 
 #include <CGAL/Aff_transformation_3.h>
@@ -29,13 +32,6 @@ std::vector<double> signature(const Mesh& m, const NP& np)
 }
 
 std::vector<double> signature(const Mesh& m) { return signature(m, CGAL::parameters::default_values()); }
-
-Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
-{
-  Mesh r = m;
-  CGAL::Polygon_mesh_processing::transform(t, r);
-  return r;
-}
 
 Kernel::Aff_transformation_3 rotation(double ax, double ay)
 {
@@ -133,7 +129,12 @@ TEST(Signature, GenericOverMeshTypesAndParameters)
   std::map<CGAL::Polyhedron_3<Kernel>::Face_handle, double> values;
   CGAL_ext::poisson_shape_signature(poly, boost::make_assoc_property_map(values), P::voxel_resolution(48));
   std::size_t f = 0;
-  for(auto fh : faces(poly)) EXPECT_DOUBLE_EQ(values[fh], w[f++]);
+  // (The principal frame's sums run over each face's vertices from where its halfedge starts:
+  // the two meshes' frames differ by rounding.)
+  for(auto fh : faces(poly)) {
+    EXPECT_NEAR(values[fh], w[f], 1e-12 * w[f]);
+    ++f;
+  }
 
   // All solvers and the exact voxelizers give the same signature to solver accuracy.
   for(auto solver : {CGAL_ext::Poisson_solver::CHOLESKY, CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT}) {
@@ -142,6 +143,35 @@ TEST(Signature, GenericOverMeshTypesAndParameters)
   }
   const auto wo = signature(m, P::voxel_resolution(48) | P::voxelizer(CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH));
   for(std::size_t i = 0; i < w.size(); ++i) EXPECT_DOUBLE_EQ(w[i], wo[i]);
+}
+
+TEST(Signature, InterpolatedSignatureMovesContinuouslyWithThePoint)
+{
+  // Points walking through a ball in steps of 1/100 voxel, across voxel boundaries.
+  const Mesh m = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 3));
+  const CGAL_ext::Voxel_grid grid = CGAL_ext::voxelize(m, P::voxel_resolution(32));
+  const CGAL_ext::Poisson_solution u = CGAL_ext::solve_poisson(grid);
+  std::vector<std::array<double, 3>> points;
+  for(int i = 0; i <= 400; ++i) points.push_back({{0.5 + 0.01 * grid.voxel_size() * i, 0.1, 0.05}});
+  const auto smooth = CGAL_ext::internal::interpolated_vertex_signature(points, grid, u.potential, 2);
+  const auto voxel = CGAL_ext::internal::vertex_signature(points, grid, u.potential, 2);
+  double smooth_step = 0, voxel_step = 0;
+  for(std::size_t i = 1; i < points.size(); ++i) {
+    smooth_step = std::max(smooth_step, std::abs(smooth[i] - smooth[i - 1]));
+    voxel_step = std::max(voxel_step, std::abs(voxel[i] - voxel[i - 1]));
+  }
+  // The voxel maximum jumps where a ring boundary is crossed; the interpolated one changes by
+  // about |grad U| times the step. Both read the same U: they agree to within a voxel's change.
+  EXPECT_GT(voxel_step, 20 * smooth_step);
+  for(std::size_t i = 0; i < points.size(); ++i) EXPECT_NEAR(smooth[i], voxel[i], voxel_step + 1e-9) << i;
+  // On a shape whose signature varies (a torso and limbs) the two rules agree closely.
+  const Mesh shape = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
+  auto faces = [&](bool interpolated) {
+    std::vector<double> w(shape.number_of_faces());
+    CGAL_ext::poisson_shape_signature(shape, CGAL::make_property_map(w), P::interpolated_signature(interpolated));
+    return w;
+  };
+  EXPECT_GT(correlation(faces(true), faces(false)), 0.95);
 }
 
 TEST(Signature, BadParametersThrow)

@@ -7,6 +7,7 @@
 #include <tools/generated_shapes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/Surface_mesh.h>
 
@@ -48,6 +49,26 @@ inline bool read_sample_mesh(const std::string& name, Mesh& mesh)
 #define REQUIRE_SAMPLE_MESH(name, mesh)                                                             \
   if(!test_support::read_sample_mesh(name, mesh))                                                 \
     GTEST_SKIP() << "sample mesh " << name << " not found (install libcgal-demo, or set MESH_DIR)";
+
+inline Mesh transformed(const Mesh& m, const Kernel::Aff_transformation_3& t)
+{
+  Mesh r = m;
+  CGAL::Polygon_mesh_processing::transform(t, r);
+  return r;
+}
+
+// The rotation by `angle` about the axis (x, y, z) (Rodrigues' formula).
+inline Kernel::Aff_transformation_3 rotation_about(double x, double y, double z, double angle)
+{
+  const double n = std::sqrt(x * x + y * y + z * z);
+  x /= n;
+  y /= n;
+  z /= n;
+  const double c = std::cos(angle), s = std::sin(angle), t = 1 - c;
+  return Kernel::Aff_transformation_3(t * x * x + c, t * x * y - s * z, t * x * z + s * y, t * x * y + s * z,
+                                      t * y * y + c, t * y * z - s * x, t * x * z - s * y, t * y * z + s * x,
+                                      t * z * z + c);
+}
 
 inline Mesh to_mesh(const tools::Triangle_soup& soup)
 {

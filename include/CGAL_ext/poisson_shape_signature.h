@@ -18,10 +18,11 @@ namespace CGAL_ext {
 
 /// \ingroup PkgPoissonSegmentationRef
 /// Computes the Poisson shape signature of every face of `tm` (Pan, Chen and Liu 2009, Eq. 6):
-/// the mesh is voxelized, `Delta U = -1` is solved on the inside voxels with `U = 0` outside,
-/// and the signature of a face is the mean over its vertices of the maximum of U over the
-/// (2k+1)^3 voxels around the vertex's voxel. Values are in squared mesh units (U of the
-/// continuous equation, grid values times h^2), so scaling the mesh by s scales them by s^2.
+/// the mesh is voxelized (in its principal frame, see `principal_frame`), `Delta U = -1` is
+/// solved on the inside voxels with `U = 0` outside, and the signature of a face is the mean
+/// over its vertices of the maximum of U around the vertex (see `interpolated_signature`).
+/// Values are in squared mesh units (U of the continuous equation, grid values times h^2), so
+/// scaling the mesh by s scales them by s^2.
 /// Faces with no inside voxel in reach (parts thinner than a voxel) get 0.
 ///
 /// \tparam TriangleMesh a model of `FaceListGraph` (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
@@ -52,6 +53,16 @@ namespace CGAL_ext {
 ///     \cgalParamDescription{k of the k-ring voxel maximum of Eq. 6}
 ///     \cgalParamType{int, at least 0}
 ///     \cgalParamDefault{2}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{principal_frame}
+///     \cgalParamDescription{lay the grid in the shape's principal frame (area-weighted principal axes of the surface about its centroid, signs by the third moment), so that a turned or moved mesh gets the same grid; `false`: along the mesh's own axes}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true; false with `decomposition_strategy(PAPER)`, as the paper voxelizes the bounding box}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{interpolated_signature}
+///     \cgalParamDescription{a vertex's signature is the maximum of U interpolated trilinearly at (2k+2)^3 samples one voxel apart around it, reaching k + 1/2 voxels, so that it moves continuously with the vertex; `false`: the maximum over the (2k+1)^3 voxels around the vertex's voxel (Eq. 6), which jumps when a vertex crosses a voxel boundary}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true; false with `decomposition_strategy(PAPER)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_voxels}
 ///     \cgalParamDescription{grids with more voxels are refused up front}

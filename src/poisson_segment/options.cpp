@@ -42,6 +42,12 @@ std::string usage_text()
     "  --solver multigrid|cg|cholesky  Poisson solver (default multigrid: MG-preconditioned CG)\n"
     "  --tolerance T         relative residual of the iterative solvers (default " << D::solver_tolerance << ")\n"
     "  --ring K              k of the k-ring voxel maximum (default " << D::signature_ring << ")\n"
+    "  --mesh-axes           lay the grid along the mesh's own axes (default: the shape's principal\n"
+    "                        frame, so that a turned mesh gets the same parts; the paper's strategy\n"
+    "                        always uses the mesh's axes)\n"
+    "  --voxel-maximum       the paper's signature, the maximum over the k-ring of voxels (default:\n"
+    "                        the maximum of U interpolated around the vertex, which moves smoothly\n"
+    "                        with it; the paper's strategy always uses the paper's)\n"
     "  --signature FILE      write one signature value per line, in the input's face order\n"
     "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only)\n"
     "  --signature-only      compute the signature only, no segmentation\n"
@@ -160,6 +166,10 @@ Options parse(int argc, char** argv)
       o.min_part_size = parse_number<double>(a, value(), -1e-300, 1);
     } else if(a == "--band") {
       o.band = parse_number<double>(a, value(), 0, 1e6);
+    } else if(a == "--mesh-axes") {
+      o.mesh_axes = true;
+    } else if(a == "--voxel-maximum") {
+      o.voxel_maximum = true;
     } else if(a == "--no-refine") {
       o.refine = false;
     } else if(a == "--refuse-open") {
@@ -202,6 +212,16 @@ Options parse(int argc, char** argv)
     if(!o.inputs.empty()) o.mesh = o.inputs[0];
   }
   return o;
+}
+
+bool principal_frame(const Options& o)
+{
+  return !o.mesh_axes && CGAL_ext::defaults::principal_frame_for(o.strategy);
+}
+
+bool interpolated_signature(const Options& o)
+{
+  return !o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(o.strategy);
 }
 
 double exit_threshold(const Options& o)

@@ -31,6 +31,8 @@ struct Options
   std::string solver_name = "multigrid";
   double tolerance = CGAL_ext::defaults::solver_tolerance;
   int ring = CGAL_ext::defaults::signature_ring;
+  bool mesh_axes = false;     // the grid along the mesh's axes (the strategy's default otherwise)
+  bool voxel_maximum = false; // the paper's k-ring voxel maximum (likewise)
   std::string signature_file, ply_file, seg_file;
   bool json = false;
   bool signature_only = false;
@@ -55,6 +57,12 @@ struct Options
 
 /// Parses the command line; throws `Usage_error`. `--help` prints the usage and exits.
 Options parse(int argc, char** argv);
+
+/// Whether the grid lies in the shape's principal frame: the strategy's default, unless --mesh-axes.
+bool principal_frame(const Options& o);
+
+/// Whether the signature interpolates U: the strategy's default, unless --voxel-maximum.
+bool interpolated_signature(const Options& o);
 
 /// The exit threshold in force: the option, or the strategy's default.
 double exit_threshold(const Options& o);

@@ -30,6 +30,7 @@ Mesh_result segment_mesh(const Options& o)
   namespace P = CGAL_ext::parameters;
   const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
                             P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
+                            P::principal_frame(principal_frame(o)) | P::interpolated_signature(interpolated_signature(o)) |
                             P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose);
 
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;

@@ -120,6 +120,8 @@ enum peak_face_rule_t { peak_face_rule };
 enum stump_boundary_ratio_t { stump_boundary_ratio };
 enum close_holes_t { close_holes };
 enum memory_limit_t { memory_limit };
+enum principal_frame_t { principal_frame };
+enum interpolated_signature_t { interpolated_signature };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -188,6 +190,8 @@ CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
 CGAL_EXT_NAMED_PARAMETER(close_holes)
 CGAL_EXT_NAMED_PARAMETER(memory_limit)
+CGAL_EXT_NAMED_PARAMETER(principal_frame)
+CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -210,6 +214,14 @@ constexpr int signature_ring = 2;
 /// Grids with more voxels are refused up front (see also `memory_limit`: about 14 bytes per voxel
 /// plus 300 per inside voxel).
 constexpr double maximum_voxels = 1.2e9;
+/// The grid is laid in the shape's principal frame (area-weighted principal axes of the surface
+/// about its centroid), so that a turned or moved mesh gets the same grid; `false` lays it along
+/// the mesh's own axes, as the paper does.
+constexpr bool principal_frame = true;
+/// A vertex's signature is the maximum of U interpolated trilinearly at samples one voxel apart
+/// around it (it moves continuously with the vertex); `false` takes the maximum over the voxels
+/// of its k-ring, as the paper's Eq. 6 does, which jumps as a vertex crosses a voxel boundary.
+constexpr bool interpolated_signature = true;
 /// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
 /// refuses them with `Invalid_input_error`.
 constexpr bool close_holes = true;
@@ -223,6 +235,16 @@ constexpr double paper_exit_threshold = 0.4;
 constexpr double exit_threshold_for(Decomposition_strategy strategy)
 {
   return strategy == Decomposition_strategy::PAPER ? paper_exit_threshold : exit_threshold;
+}
+/// Likewise the frame of the grid: the paper's is the mesh's bounding box.
+constexpr bool principal_frame_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? false : principal_frame;
+}
+/// Likewise the signature: the paper's is the k-ring voxel maximum of Eq. 6.
+constexpr bool interpolated_signature_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? false : interpolated_signature;
 }
 /// Likewise the core face: the paper's strategy is the paper's throughout (Eq. 10).
 constexpr Core_face_selection core_face_selection_for(Decomposition_strategy strategy)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -26,6 +27,56 @@ inline std::vector<double> vertex_signature(const std::vector<std::array<double,
     double m = 0;
     grid.for_each_voxel_near(points[v], ring, [&](std::size_t x) { m = (std::max)(m, potential[x]); });
     result[v] = m;
+  }
+  return result;
+}
+
+/// A signature that moves continuously with the points: the maximum of U, interpolated
+/// trilinearly between voxel centres, at (2 ring + 2)^3 samples one voxel apart around each
+/// point, reaching ring + 1/2 voxels along each axis (the k-ring of voxels reaches k to k + 1,
+/// by where the point lies in its voxel). All samples of a point share its fractional position,
+/// so they are interpolated axis by axis over one block of (2 ring + 3)^3 voxels.
+inline std::vector<double> interpolated_vertex_signature(const std::vector<std::array<double, 3>>& points,
+                                                         const Voxel_grid& grid, const std::vector<double>& potential,
+                                                         int ring)
+{
+  const int n = 2 * ring + 3, m = n - 1; // voxels and samples per axis
+  std::vector<double> block(static_cast<std::size_t>(n) * n * n), along_x(static_cast<std::size_t>(n) * n * m),
+      along_xy(static_cast<std::size_t>(n) * m * m);
+  std::vector<double> result(points.size(), 0.0);
+  for(std::size_t v = 0; v < points.size(); ++v) {
+    int first[3];
+    double f[3];
+    for(int a = 0; a < 3; ++a) {
+      const double x = (points[v][a] - grid.origin()[a]) / grid.voxel_size() - 0.5;
+      const double s = x - std::floor(x) - 0.5; // the samples' offset from their lower voxel, minus 1/2
+      first[a] = static_cast<int>(std::floor(x)) - ring - (s >= 0 ? 0 : 1);
+      f[a] = s >= 0 ? s : s + 1;
+    }
+    for(int k = 0; k < n; ++k)
+      for(int j = 0; j < n; ++j)
+        for(int i = 0; i < n; ++i) {
+          const int c[3] = {first[0] + i, first[1] + j, first[2] + k};
+          const bool in_grid = c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < grid.size(0) && c[1] < grid.size(1) &&
+                               c[2] < grid.size(2);
+          block[(k * n + j) * n + i] = in_grid ? potential[grid.index(c[0], c[1], c[2])] : 0.0;
+        }
+    for(int k = 0; k < n; ++k)
+      for(int j = 0; j < n; ++j)
+        for(int i = 0; i < m; ++i)
+          along_x[(k * n + j) * m + i] =
+              (1 - f[0]) * block[(k * n + j) * n + i] + f[0] * block[(k * n + j) * n + i + 1];
+    for(int k = 0; k < n; ++k)
+      for(int j = 0; j < m; ++j)
+        for(int i = 0; i < m; ++i)
+          along_xy[(k * m + j) * m + i] =
+              (1 - f[1]) * along_x[(k * n + j) * m + i] + f[1] * along_x[(k * n + j + 1) * m + i];
+    double best = 0;
+    for(int k = 0; k < m; ++k)
+      for(int j = 0; j < m; ++j)
+        for(int i = 0; i < m; ++i)
+          best = (std::max)(best, (1 - f[2]) * along_xy[(k * m + j) * m + i] + f[2] * along_xy[((k + 1) * m + j) * m + i]);
+    result[v] = best;
   }
   return result;
 }

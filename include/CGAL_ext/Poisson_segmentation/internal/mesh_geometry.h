@@ -48,6 +48,19 @@ struct Mesh_geometry
   std::size_t number_of_holes = 0;                      // border cycles
   std::size_t number_of_border_edges = 0;               // edges on one face only
   std::vector<std::array<std::size_t, 3>> hole_patches; // oriented as the faces around them
+  // The points are `frame_origin + sum_i q_i frame_axes[i]` in the mesh's own coordinates: the
+  // identity as read, the shape's principal frame after `move_to_principal_frame()`.
+  std::array<double, 3> frame_origin = {{0, 0, 0}};
+  std::array<std::array<double, 3>, 3> frame_axes = {{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+
+  /// A point of the geometry's frame in the mesh's own coordinates.
+  std::array<double, 3> to_mesh_coordinates(const std::array<double, 3>& q) const
+  {
+    std::array<double, 3> p = frame_origin;
+    for(int i = 0; i < 3; ++i)
+      for(int a = 0; a < 3; ++a) p[a] += q[i] * frame_axes[i][a];
+    return p;
+  }
 
   /// Triangles of a fan triangulation of every face (a triangle mesh keeps its faces).
   std::vector<std::array<std::size_t, 3>> triangles() const

@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
 #include <CGAL_ext/Poisson_segmentation/internal/memory_estimate.h>
+#include <CGAL_ext/Poisson_segmentation/internal/principal_frame.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
 #include <CGAL_ext/Poisson_segmentation/internal/voxelizers.h>
@@ -47,6 +48,13 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
   const double max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
   const bool close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
   const double memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), defaults::memory_limit());
+  const Decomposition_strategy strategy =
+      choose_parameter(get_parameter(np, internal_np::decomposition_strategy), defaults::decomposition_strategy);
+  const bool in_principal_frame =
+      choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
+  const bool interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
+                                             defaults::interpolated_signature_for(strategy));
+
   const Stage_reporter report(choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose));
   if(ring < 0)
     throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring), "signature_ring");
@@ -64,6 +72,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
                                   std::to_string(r.geometry.number_of_border_edges) +
                                   " border edges (refused: close_holes is false)",
                               "close_holes");
+  if(in_principal_frame) move_to_principal_frame(r.geometry);
   {
     // The grid's size is known from the box alone: refuse it before allocating anything.
     const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry.lo, r.geometry.hi, resolution);
@@ -99,7 +108,10 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
          r.statistics.seconds_solve, " s");
 
   start = std::chrono::steady_clock::now();
-  r.face_signature = face_signature(r.geometry, vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring));
+  const std::vector<double> vertex_values =
+      interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring)
+                   : vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring);
+  r.face_signature = face_signature(r.geometry, vertex_values);
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();
   for(double& w : r.face_signature) w *= h2;
   for(std::size_t f = 0; f < r.face_signature.size(); ++f)

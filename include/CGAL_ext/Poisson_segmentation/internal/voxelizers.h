@@ -274,7 +274,9 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, const Mesh_geomet
         if(x < geometry.lo[0] || x > geometry.hi[0] || y < geometry.lo[1] || y > geometry.hi[1] ||
            z < geometry.lo[2] || z > geometry.hi[2])
           continue;
-        if(side(typename GT::Point_3(x, y, z)) == CGAL::ON_BOUNDED_SIDE)
+        // The grid lies in the geometry's frame; the mesh is queried in its own coordinates.
+        const std::array<double, 3> p = geometry.to_mesh_coordinates({{x, y, z}});
+        if(side(typename GT::Point_3(p[0], p[1], p[2])) == CGAL::ON_BOUNDED_SIDE)
           grid.set_inside(grid.index(i, j, k), true);
       }
 }
