@@ -24,7 +24,9 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
 }
 
 /// \ingroup PkgPoissonSegmentationRef
-/// Stage 1: the voxel grid of `tm` with its inside voxels marked.
+/// Stage 1: the voxel grid of `tm` with its inside voxels marked, along the mesh's own axes
+/// (`poisson_shape_signature()` and `poisson_segmentation()` lay theirs in the shape's principal
+/// frame unless `principal_frame(false)`).
 ///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{voxel_resolution}
