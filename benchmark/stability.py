@@ -1,12 +1,14 @@
 #!/usr/bin/env python3
 """The same shape, the same parts? Segments each mesh and transformed copies of it (random
-rotations, a translation, a uniform scale, vertex noise along the normals, a mild bend) with
-poisson_segment and compares each copy's labels with the original's (1 - Rand index; the copies
-keep the faces in their order). Prints, per method and transformation, the mean and worst
+rotations, a translation, a uniform scale, vertex noise along the normals, a mild bend, and with
+--remesher a remeshed copy) with poisson_segment and compares each copy's labels with the
+original's (1 - Rand index; the copies keep the faces in their order, the remeshed one is
+compared face by face with the original face nearest each of its faces). Prints, per method and transformation, the mean and worst
 1 - RI and the share of meshes with the same part count, as a Markdown table.
 
   benchmark/stability.py TOOL MESH.off... [--methods poisson,paper,sdf] [--rotations 3]
       [--noise 0.001] [--sdf-meshes N] [--jobs 2] [--seed 1] [--per-mesh FILE.csv]
+      [--remesher build/bin/remesh_mesh]
 
 MESH may be a folder (its .off files) or a PSB archive folder's unpacked meshes. SDF is slow
 (seconds per mesh): --sdf-meshes limits it to the first N meshes (default 20).
@@ -156,6 +158,12 @@ def one_mesh(args, index, path):
             f = os.path.join(work, "copy%d.off" % k)
             write_off(f, pts, faces)
             files.append((name, f))
+        nearest = None
+        if args.remesher:
+            remeshed, mapping = os.path.join(work, "remeshed.off"), os.path.join(work, "nearest.txt")
+            subprocess.run([args.remesher, path, remeshed, mapping], check=True, stdout=subprocess.DEVNULL)
+            with open(mapping) as f:
+                nearest = [int(line) for line in f]
         for method in args.methods:
             if method == "sdf" and index >= args.sdf_meshes:
                 continue
@@ -164,6 +172,10 @@ def one_mesh(args, index, path):
                 labels = segment(args.tool, method, f, os.path.join(work, "copy.seg"))
                 rows.append((method, name, os.path.basename(path), rand_error(original, labels),
                              len(set(original)) == len(set(labels))))
+            if nearest is not None:
+                labels = segment(args.tool, method, remeshed, os.path.join(work, "copy.seg"))
+                rows.append((method, "remeshing", os.path.basename(path),
+                             rand_error([original[g] for g in nearest], labels), len(set(original)) == len(set(labels))))
     return rows
 
 
@@ -178,6 +190,7 @@ def main():
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--per-mesh", help="CSV of every comparison")
+    parser.add_argument("--remesher", help="remesh_mesh (built with the benchmarks) for a remeshed copy")
     args = parser.parse_args()
     args.methods = args.methods.split(",")
     for m in args.methods:
