@@ -197,6 +197,7 @@ if [ -n "$fuzz" ]; then
       head -c 3 "$f" | grep -q ply && ext=ply
       head -c 8 "$f" | grep -q OFF && ext=off
       head -c 5 "$f" | grep -q solid && ext=stl
+      [ "$(head -c 1 "$f" | tr -d '\0' | wc -c)" -eq 0 ] && ext=stl # binary STL, as the fuzzer tells it
       input="$work/regression.$ext"
       cp "$f" "$input" ;;
     esac

@@ -47,12 +47,20 @@ inline std::vector<double> interpolated_vertex_signature(const std::vector<std::
   for(std::size_t v = 0; v < points.size(); ++v) {
     int first[3];
     double f[3];
+    bool in_reach = true;
     for(int a = 0; a < 3; ++a) {
       const double x = (points[v][a] - grid.origin()[a]) / grid.voxel_size() - 0.5;
+      // A point no face uses may lie anywhere (the grid covers the faces): beyond the grid and
+      // its reach, no inside voxel, signature 0 (and no conversion of a huge x to int).
+      if(!(x > -n && x < grid.size(a) + n)) {
+        in_reach = false;
+        break;
+      }
       const double s = x - std::floor(x) - 0.5; // the samples' offset from their lower voxel, minus 1/2
       first[a] = static_cast<int>(std::floor(x)) - ring - (s >= 0 ? 0 : 1);
       f[a] = s >= 0 ? s : s + 1;
     }
+    if(!in_reach) continue;
     for(int k = 0; k < n; ++k)
       for(int j = 0; j < n; ++j)
         for(int i = 0; i < n; ++i) {
