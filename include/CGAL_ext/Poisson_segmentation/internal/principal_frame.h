@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <vector>
 
 namespace CGAL_ext {
 namespace internal {
@@ -25,7 +26,7 @@ namespace internal {
 /// except the last, which makes the frame right-handed. Where two moments are (nearly) equal
 /// the axes in their plane are what the eigensolver returns: deterministic, but not invariant.
 inline void compute_principal_frame(const Mesh_geometry& g, std::array<double, 3>& origin,
-                            std::array<std::array<double, 3>, 3>& axes)
+                                    std::array<std::array<double, 3>, 3>& axes)
 {
   // About the box's centre, to keep the sums well conditioned.
   std::array<double, 3> c;
@@ -34,17 +35,19 @@ inline void compute_principal_frame(const Mesh_geometry& g, std::array<double, 3
   Eigen::Vector3d first = Eigen::Vector3d::Zero();
   Eigen::Matrix3d second = Eigen::Matrix3d::Zero();
   const auto triangles = g.triangles();
+  std::vector<double> area(triangles.size());
   auto vertex = [&](std::size_t v) {
     return Eigen::Vector3d(g.points[v][0] - c[0], g.points[v][1] - c[1], g.points[v][2] - c[2]);
   };
-  for(const auto& t : triangles) {
+  for(std::size_t k = 0; k < triangles.size(); ++k) {
+    const auto& t = triangles[k];
     const Eigen::Vector3d p = vertex(t[0]), q = vertex(t[1]), r = vertex(t[2]);
-    const double area = 0.5 * (q - p).cross(r - p).norm();
+    area[k] = 0.5 * (q - p).cross(r - p).norm();
     const Eigen::Vector3d s = p + q + r;
-    total += area;
-    first += area / 3 * s;
+    total += area[k];
+    first += area[k] / 3 * s;
     // The exact integral of x x^T over a triangle.
-    second += area / 12 * (p * p.transpose() + q * q.transpose() + r * r.transpose() + s * s.transpose());
+    second += area[k] / 12 * (p * p.transpose() + q * q.transpose() + r * r.transpose() + s * s.transpose());
   }
   if(!(total > 0)) return; // no area: keep the identity
   const Eigen::Vector3d mean = first / total;
@@ -52,20 +55,21 @@ inline void compute_principal_frame(const Mesh_geometry& g, std::array<double, 3
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(covariance);
   Eigen::Matrix3d e;
   for(int i = 0; i < 3; ++i) e.col(i) = eigen.eigenvectors().col(2 - i); // largest moment first
-  for(int i = 0; i < 2; ++i) {
-    // The exact integral of l^3 over a triangle, l linear with vertex values l1, l2, l3:
-    // area / 10 times the sum of the ten monomials of degree 3 in them.
-    double third = 0;
-    for(const auto& t : triangles) {
-      const Eigen::Vector3d p = vertex(t[0]), q = vertex(t[1]), r = vertex(t[2]);
-      const double area = 0.5 * (q - p).cross(r - p).norm();
-      const double l1 = e.col(i).dot(p - mean), l2 = e.col(i).dot(q - mean), l3 = e.col(i).dot(r - mean);
-      third += area / 10 *
-               (l1 * l1 * l1 + l2 * l2 * l2 + l3 * l3 * l3 + l1 * l1 * (l2 + l3) + l2 * l2 * (l1 + l3) +
-                l3 * l3 * (l1 + l2) + l1 * l2 * l3);
+  // The exact integral of l^3 over a triangle, l linear with vertex values l1, l2, l3: area / 10
+  // times the sum of the ten monomials of degree 3 in them; along the first two axes at once.
+  double third[2] = {0, 0};
+  for(std::size_t k = 0; k < triangles.size(); ++k) {
+    const auto& t = triangles[k];
+    const Eigen::Vector3d p = vertex(t[0]) - mean, q = vertex(t[1]) - mean, r = vertex(t[2]) - mean;
+    for(int i = 0; i < 2; ++i) {
+      const double l1 = e.col(i).dot(p), l2 = e.col(i).dot(q), l3 = e.col(i).dot(r);
+      third[i] += area[k] / 10 *
+                  (l1 * l1 * l1 + l2 * l2 * l2 + l3 * l3 * l3 + l1 * l1 * (l2 + l3) + l2 * l2 * (l1 + l3) +
+                   l3 * l3 * (l1 + l2) + l1 * l2 * l3);
     }
-    if(third < 0) e.col(i) = -e.col(i);
   }
+  for(int i = 0; i < 2; ++i)
+    if(third[i] < 0) e.col(i) = -e.col(i);
   e.col(2) = e.col(0).cross(e.col(1));
   for(int a = 0; a < 3; ++a) origin[a] = mean[a] + c[a];
   for(int i = 0; i < 3; ++i)
