@@ -97,6 +97,73 @@ TEST(Segmentation, RecoversTheLimbsOfGeneratedShapes)
   }
 }
 
+TEST(Segmentation, PartsOfPartsRefineTheFirstLevel)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  std::size_t flat_parts = 0, deep_parts = 0;
+  std::vector<CGAL_ext::Segmented_part> flat_tree, tree;
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  const auto flat = segment(m, P::max_depth(1) | P::segmentation_hierarchy(&flat_tree), &flat_parts);
+  const auto deep = segment(m, P::max_depth(2) | P::segmentation_hierarchy(&tree) | P::segmentation_statistics(&stats),
+                            &deep_parts);
+  // The default is two levels, and the elephant's parts have parts (its head and trunk).
+  EXPECT_EQ(deep, segment(m));
+  EXPECT_GT(deep_parts, flat_parts);
+  EXPECT_EQ(stats.levels, 2);
+  ASSERT_EQ(flat_tree.size(), flat_parts);
+  for(const auto& part : flat_tree) {
+    EXPECT_EQ(part.level, 1);
+    EXPECT_EQ(part.parent, -1);
+  }
+  // Every part has its label, a parent one level up with a smaller label, and the faces it
+  // reports; a level-1 part's w_diff passed the exit test, a deeper one's the parts' test.
+  ASSERT_EQ(tree.size(), deep_parts);
+  std::vector<std::size_t> faces(deep_parts, 0);
+  for(std::size_t l : deep) ++faces[l];
+  for(std::size_t l = 0; l < tree.size(); ++l) {
+    EXPECT_EQ(tree[l].label, l);
+    EXPECT_EQ(tree[l].faces, faces[l]) << l;
+    if(tree[l].level == 1) {
+      EXPECT_EQ(tree[l].parent, -1) << l;
+      if(l > 0) EXPECT_GE(tree[l].w_diff, CGAL_ext::defaults::exit_threshold) << l;
+    } else {
+      ASSERT_GE(tree[l].parent, 0) << l;
+      ASSERT_LT(static_cast<std::size_t>(tree[l].parent), l);
+      EXPECT_EQ(tree[tree[l].parent].level, tree[l].level - 1) << l;
+      EXPECT_GE(tree[l].w_diff, CGAL_ext::defaults::part_exit_threshold) << l;
+    }
+  }
+  // Parts of parts only split parts: each label's ancestor at level 1 is its depth-1 label.
+  for(std::size_t f = 0; f < deep.size(); ++f) {
+    long l = static_cast<long>(deep[f]);
+    while(tree[l].level > 1) l = tree[l].parent;
+    ASSERT_EQ(static_cast<std::size_t>(l), flat[f]) << "face " << f;
+  }
+  // The paper's strategy is the paper's: one level.
+  std::size_t paper_parts = 0;
+  std::vector<CGAL_ext::Segmented_part> paper_tree;
+  segment(m, P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER) | P::segmentation_hierarchy(&paper_tree),
+          &paper_parts);
+  for(const auto& part : paper_tree) EXPECT_EQ(part.level, 1);
+}
+
+TEST(Segmentation, HierarchyParametersOutOfRangeAreRefused)
+{
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2)));
+  auto refused = [&](const auto& np, const char* parameter) {
+    try {
+      segment(m, np);
+      ADD_FAILURE() << parameter << " accepted";
+    } catch(const CGAL_ext::Invalid_input_error& e) {
+      EXPECT_EQ(e.parameter(), parameter);
+    }
+  };
+  refused(P::max_depth(0), "max_depth");
+  refused(P::part_exit_threshold(1.5), "part_exit_threshold");
+  refused(P::part_exit_threshold(std::nan("")), "part_exit_threshold");
+}
+
 TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
 {
   Mesh m;

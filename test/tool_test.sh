@@ -98,7 +98,29 @@ if [ -n "$meshes" ] && [ -f "$meshes/elephant.off" ]; then
   check "elephant segmented" 0 "$tool" --seg "$work/e1.seg" "$meshes/elephant.off"
   check "elephant segmented again" 0 "$tool" --seg "$work/e2.seg" "$meshes/elephant.off"
   expect "same labels twice" cmp -s "$work/e1.seg" "$work/e2.seg"
+  # The hierarchy: one JSON line per label, the faces of each as in the .seg file.
+  check "elephant hierarchy" 0 "$tool" --hierarchy "$work/e.json" --seg "$work/e3.seg" "$meshes/elephant.off"
+  expect "default labels with --hierarchy" cmp -s "$work/e1.seg" "$work/e3.seg"
+  expect "two levels" grep -q '^{"levels": 2, "parts": \[$' "$work/e.json"
+  expect "one line per label" test "$(grep -c '^{"label": ' "$work/e.json")" -eq "$(($(sort -n "$work/e3.seg" | tail -1) + 1))"
+  expect "a part of level 2" grep -q '"level": 2, "w_diff": ' "$work/e.json"
+  if command -v python3 >/dev/null; then
+    expect "hierarchy faces are the labels" python3 -c '
+import json, sys
+h = json.load(open(sys.argv[1])); seg = [int(l) for l in open(sys.argv[2])]
+for p in h["parts"]:
+    assert all(seg[f] == p["label"] for f in p["faces"])
+    assert (p["parent"] == -1) == (p["level"] == 1)
+    assert p["parent"] < p["label"]
+assert sum(len(p["faces"]) for p in h["parts"]) == len(seg)' "$work/e.json" "$work/e3.seg"
+  fi
+  check "elephant depth 1" 0 "$tool" --depth 1 --hierarchy "$work/e1.json" "$meshes/elephant.off"
+  expect "one level" grep -q '^{"levels": 1, ' "$work/e1.json"
+  expect "no part of level 2" sh -c "! grep -q '\"level\": 2' '$work/e1.json'"
 fi
+check "depth 0" 2 "$tool" --depth 0
+check "part exit threshold out of range" 2 "$tool" --part-exit-threshold 2
+check "hierarchy in batch mode" 2 "$tool" --hierarchy "$work/h.json" --output-dir "$work/batch" "$work/cube.off"
 # psb_evaluate: the metrics tool's contract.
 evaluate=$(dirname "$tool")/psb_evaluate
 if [ -x "$evaluate" ]; then

@@ -35,7 +35,10 @@ namespace CGAL_ext {
 /// - each connected component is segmented on its own; labels of different components are
 ///   disjoint; components are numbered largest first, the main part first within each, so
 ///   label 0 is the main part of the largest component (see `main_part_labels` in the statistics);
-/// - a part is not decomposed further (parts of parts: the design study measured no gain);
+/// - parts of parts: with `max_depth` > 1 every part (the main part too) is decomposed again by
+///   the same loop on its own faces, from its own face of highest signature, with the same
+///   signature and `part_exit_threshold`; a part keeps what is not cut from it. The hierarchy
+///   (parent, level, w_diff per label) comes out through `segmentation_hierarchy`;
 /// - a cut that would take more than `max_part_fraction` of the component is refused (the branch
 ///   is treated as a failed exit test); the core face is never cut off (f_p lies between);
 /// - faces with signature 0 (thinner than a voxel) take part like any other: along a path they
@@ -63,6 +66,16 @@ namespace CGAL_ext {
 ///     \cgalParamDescription{a branch becomes a part when w_diff (Eq. 12) reaches it}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.3 with `ALL_BRANCHES`, the paper's 0.4 with `PAPER`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{max_depth}
+///     \cgalParamDescription{levels of the hierarchy of parts: 1 decomposes each connected component once, as the paper does; 2 also decomposes every part of it; and so on}
+///     \cgalParamType{int}
+///     \cgalParamDefault{2 with `ALL_BRANCHES`, 1 with `PAPER`}
+///   \cgalParamNEnd
+///   \cgalParamNBegin{part_exit_threshold}
+///     \cgalParamDescription{the exit threshold at levels 2 and deeper}
+///     \cgalParamType{double}
+///     \cgalParamDefault{0.6}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{core_face_selection}
 ///     \cgalParamDescription{where the decomposition starts: the face of maximum signature (Eq. 10) or the face nearest the deepest voxel}
@@ -124,6 +137,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{a writable property map from faces to `double`}
 ///     \cgalParamDefault{none}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{segmentation_hierarchy}
+///     \cgalParamDescription{receives one `CGAL_ext::Segmented_part` per label (index = label): its parent, level, face count and the w_diff of its cut; the labels of level L are those of level <= L with every part of a deeper level replaced by its ancestor at level L}
+///     \cgalParamType{`std::vector<CGAL_ext::Segmented_part>*`}
+///     \cgalParamDefault{none}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{decomposition_log}
 ///     \cgalParamDescription{receives every pass of the decomposition loop}
 ///     \cgalParamType{`std::vector<CGAL_ext::Decomposition_step>*`}
@@ -157,7 +175,8 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   stats.signature = r.statistics;
   const std::vector<int> label = internal::segment_components(
       tm, r, settings, np, stats,
-      internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log)));
+      internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log)),
+      internal::requested_output<std::vector<Segmented_part>>(get_parameter(np, internal_np::segmentation_hierarchy)));
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   for(auto f : faces(tm)) put(labels, f, static_cast<Label>(label[static_cast<std::size_t>(get(fim, f))]));

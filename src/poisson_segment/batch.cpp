@@ -94,6 +94,7 @@ int run_batch(const Options& o)
       if(o.formats.count("seg")) one.seg_file = base + ".seg";
       if(o.formats.count("ply")) one.ply_file = base + ".ply";
       if(o.formats.count("signature")) one.signature_file = base + ".sig";
+      if(o.formats.count("hierarchy")) one.hierarchy_file = base + ".hierarchy.json";
       std::string text;
       try {
         const Mesh_result r = segment_mesh(one);

@@ -31,6 +31,11 @@ std::string usage_text()
     "                        baseline, or CGAL's segmentation_via_sdf_values at CGAL's defaults\n"
     "  --strategy all-branches|paper  test every branch (default) or stop at the first failed test\n"
     "  --exit-threshold T    w_diff needed to cut a part (default " << D::exit_threshold << "; " << D::paper_exit_threshold << " with --strategy paper)\n"
+    "  --depth N             levels of parts: 1 cuts the limbs off the body (the paper), 2 also\n"
+    "                        cuts each part again, ... (default " << D::max_depth << "; 1 with --strategy paper)\n"
+    "  --part-exit-threshold T  w_diff needed to cut a part at levels 2 and deeper (default " << D::part_exit_threshold << ")\n"
+    "  --hierarchy FILE      write the parts' hierarchy as JSON: per label its parent, level,\n"
+    "                        w_diff and input faces\n"
     "  --min-part-size F     merge parts under this fraction of the faces (default " << D::min_part_size << ")\n"
     "  --no-refine           skip the graph-cut boundary refinement\n"
     "  --band B              refinement band half-width, times sqrt(part area) (default " << D::refinement_band << ")\n"
@@ -63,7 +68,8 @@ std::string usage_text()
     "several meshes (batch mode):\n"
     "  poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
     "  --output-dir DIR      write DIR/<name>.seg (and the --formats asked for) per mesh\n"
-    "  --formats LIST        comma-separated from seg, ply, signature (.sig) (default seg)\n"
+    "  --formats LIST        comma-separated from seg, ply, signature (.sig), hierarchy\n"
+    "                        (.hierarchy.json) (default seg)\n"
     "  --jobs N              meshes segmented at once, on N threads (default 1)\n"
     "  --summary FILE        one JSON object per mesh and line (default DIR/summary.jsonl), with\n"
     "                        \"status\": \"ok\" or \"error\" and the reason; --json prints them too\n"
@@ -162,6 +168,12 @@ Options parse(int argc, char** argv)
                                  {"paper", CGAL_ext::Decomposition_strategy::PAPER}});
     } else if(a == "--exit-threshold") {
       o.exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--depth") {
+      o.depth = parse_number<int>(a, value(), 1, 64);
+    } else if(a == "--part-exit-threshold") {
+      o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--hierarchy") {
+      o.hierarchy_file = value();
     } else if(a == "--min-part-size") {
       o.min_part_size = parse_number<double>(a, value(), -1e-300, 1);
     } else if(a == "--band") {
@@ -188,8 +200,8 @@ Options parse(int argc, char** argv)
       o.formats.clear();
       std::stringstream list(value());
       for(std::string f; std::getline(list, f, ',');) {
-        if(f != "seg" && f != "ply" && f != "signature")
-          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, got '" + f + "'");
+        if(f != "seg" && f != "ply" && f != "signature" && f != "hierarchy")
+          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, hierarchy, got '" + f + "'");
         o.formats.insert(f);
       }
     } else if(a == "--jobs") {
@@ -204,8 +216,8 @@ Options parse(int argc, char** argv)
   o.batch = o.inputs.size() > 1 || !o.output_dir.empty();
   if(o.batch) {
     if(o.output_dir.empty()) throw Usage_error("several meshes or a folder need --output-dir");
-    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty())
-      throw Usage_error("--seg, --ply and --signature name one mesh's outputs; with several meshes use --output-dir and --formats");
+    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty() || !o.hierarchy_file.empty())
+      throw Usage_error("--seg, --ply, --signature and --hierarchy name one mesh's outputs; with several meshes use --output-dir and --formats");
     if(o.inputs.empty()) throw Usage_error("--output-dir needs meshes or folders to read");
   } else {
     if(o.jobs != 1 || !o.summary_file.empty()) throw Usage_error("--jobs and --summary are for several meshes (with --output-dir)");
@@ -229,6 +241,11 @@ double exit_threshold(const Options& o)
   return o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(o.strategy);
 }
 
+int max_depth(const Options& o)
+{
+  return o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(o.strategy);
+}
+
 std::string message_with_flag(const std::exception& e)
 {
   // The library names its named parameters; the tool knows which of its flags sets each.
@@ -236,7 +253,8 @@ std::string message_with_flag(const std::exception& e)
       {"voxel_resolution", "--resolution"},    {"memory_limit", "--memory-limit"},
       {"close_holes", "--refuse-open"},        {"signature_ring", "--ring"},
       {"solver_tolerance", "--tolerance"},     {"exit_threshold", "--exit-threshold"},
-      {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"}};
+      {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
+      {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

@@ -40,6 +40,9 @@ struct Options
   CGAL_ext::Decomposition_strategy strategy = CGAL_ext::defaults::decomposition_strategy;
   std::string strategy_name = "all-branches";
   double exit_threshold = -1; // the strategy's default (`defaults::exit_threshold_for`)
+  int depth = 0;              // the strategy's default (`defaults::max_depth_for`)
+  double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
+  std::string hierarchy_file;
   double min_part_size = CGAL_ext::defaults::min_part_size;
   double band = CGAL_ext::defaults::refinement_band;
   bool refine = CGAL_ext::defaults::refine_boundaries;
@@ -66,6 +69,9 @@ bool interpolated_signature(const Options& o);
 
 /// The exit threshold in force: the option, or the strategy's default.
 double exit_threshold(const Options& o);
+
+/// The depth of the hierarchy in force: --depth, or the strategy's default.
+int max_depth(const Options& o);
 
 /// An error's message, with the flag that changes the outcome where the library names a
 /// named parameter (`Invalid_input_error::parameter()`).

@@ -23,7 +23,11 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
       .add("method", o.signature_only ? "signature" : o.method);
   if(!o.signature_only) j.add("parts", r.parts);
   if(o.method == "poisson" && !o.signature_only)
-    j.add("strategy", o.strategy_name).add("components", stats.components).add("decomposition_steps", stats.decomposition_steps);
+    j.add("strategy", o.strategy_name)
+        .add("components", stats.components)
+        .add("decomposition_steps", stats.decomposition_steps)
+        .add("max_depth", max_depth(o))
+        .add("levels", stats.levels);
   j.add("resolution", o.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)

@@ -49,7 +49,9 @@ Mesh_result segment_mesh(const Options& o)
                                                             : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
               P::decomposition_strategy(o.strategy) | P::exit_threshold(exit_threshold(o)) |
               P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
-              P::segmentation_statistics(&stats) | P::signature_map(signature_map));
+              P::max_depth(max_depth(o)) | P::part_exit_threshold(o.part_exit_threshold) |
+              P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats) |
+              P::signature_map(signature_map));
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
@@ -70,6 +72,15 @@ Mesh_result segment_mesh(const Options& o)
   tools::Output_files files;
   if(!o.signature_file.empty()) tools::stage_signature(files, o.signature_file, signature);
   if(!o.seg_file.empty() && !o.signature_only) tools::stage_segmentation(files, o.seg_file, label);
+  if(!o.hierarchy_file.empty() && !o.signature_only) {
+    if(result.hierarchy.empty()) // SDF: one level, no cuts to report
+      for(std::size_t l = 0; l < result.parts; ++l) {
+        CGAL_ext::Segmented_part part;
+        part.label = l;
+        result.hierarchy.push_back(part);
+      }
+    tools::stage_hierarchy(files, o.hierarchy_file, result.hierarchy, label);
+  }
   if(!o.ply_file.empty()) {
     std::vector<std::array<unsigned char, 3>> colour(signature.size());
     for(std::size_t f = 0; f < signature.size(); ++f)

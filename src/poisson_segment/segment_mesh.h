@@ -12,6 +12,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace poisson_segment {
 
@@ -22,6 +23,7 @@ struct Mesh_result
   tools::Input_repairs repairs;
   std::size_t parts = 0;
   CGAL_ext::Poisson_segmentation_statistics statistics;
+  std::vector<CGAL_ext::Segmented_part> hierarchy; ///< one per label (empty with --method sdf)
   double max_signature = 0;
   std::size_t self_intersections = 0; ///< with --check
   double seconds_read = 0, seconds_write = 0, seconds_total = 0;

@@ -2,6 +2,9 @@
 
 #include <tools/per_face_files.h>
 
+#include <tools/json_writer.h>
+
+#include <algorithm>
 #include <fstream>
 #include <ostream>
 #include <stdexcept>
@@ -45,6 +48,26 @@ void stage_signature(Output_files& files, const std::string& path, const std::ve
   files.stage(path, [&](std::ostream& out) {
     out.precision(10);
     for(double w : values) out << w << '\n';
+  });
+}
+
+void stage_hierarchy(Output_files& files, const std::string& path, const std::vector<CGAL_ext::Segmented_part>& parts,
+                     const std::vector<std::size_t>& labels)
+{
+  std::vector<std::vector<int>> faces(parts.size());
+  for(std::size_t f = 0; f < labels.size(); ++f)
+    if(labels[f] < faces.size()) faces[labels[f]].push_back(static_cast<int>(f));
+  int levels = 0;
+  for(const CGAL_ext::Segmented_part& p : parts) levels = (std::max)(levels, p.level);
+  files.stage(path, [&](std::ostream& out) {
+    out << "{\"levels\": " << levels << ", \"parts\": [\n";
+    for(std::size_t i = 0; i < parts.size(); ++i) {
+      Json_object part;
+      part.add("label", parts[i].label).add("parent", parts[i].parent).add("level", parts[i].level);
+      part.add("w_diff", parts[i].w_diff).add("faces", faces[i]);
+      out << part.str() << (i + 1 < parts.size() ? ",\n" : "\n");
+    }
+    out << "]}\n";
   });
 }
 

@@ -8,6 +8,8 @@
 #include <tools/input_mesh.h>
 #include <tools/output_files.h>
 
+#include <CGAL_ext/Poisson_segmentation/statistics.h>
+
 #include <array>
 #include <cstddef>
 #include <string>
@@ -24,6 +26,13 @@ void stage_segmentation(Output_files& files, const std::string& path, const std:
 
 /// A signature file of `values` (10 significant digits), staged in `files`.
 void stage_signature(Output_files& files, const std::string& path, const std::vector<double>& values);
+
+/// The hierarchy of parts as JSON, staged in `files`: {"levels": L, "parts": [...]}, one part
+/// per line and label, {"label", "parent" (-1 at level 1), "level", "w_diff", "faces": the
+/// input faces with this very label}; a part of level L stands for its faces and its
+/// descendants'. `labels` are the per-input-face labels.
+void stage_hierarchy(Output_files& files, const std::string& path, const std::vector<CGAL_ext::Segmented_part>& parts,
+                     const std::vector<std::size_t>& labels);
 
 /// An ASCII PLY of the input polygons with one colour per face, staged in `files`.
 void write_coloured_ply(Output_files& files, const std::string& path, const Input_mesh& in,

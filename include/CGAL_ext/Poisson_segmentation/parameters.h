@@ -122,6 +122,9 @@ enum close_holes_t { close_holes };
 enum memory_limit_t { memory_limit };
 enum principal_frame_t { principal_frame };
 enum interpolated_signature_t { interpolated_signature };
+enum max_depth_t { max_depth };
+enum part_exit_threshold_t { part_exit_threshold };
+enum segmentation_hierarchy_t { segmentation_hierarchy };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -192,6 +195,9 @@ CGAL_EXT_NAMED_PARAMETER(close_holes)
 CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
 CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
+CGAL_EXT_NAMED_PARAMETER(max_depth)
+CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
+CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -251,6 +257,18 @@ constexpr Core_face_selection core_face_selection_for(Decomposition_strategy str
 {
   return strategy == Decomposition_strategy::PAPER ? Core_face_selection::MAX_SIGNATURE : core_face_selection;
 }
+/// Levels of the hierarchy of parts: 1 decomposes the component only (the paper), 2 also each
+/// part of it, and so on. Chosen on the PSB development split (README).
+constexpr int max_depth = 2;
+/// Likewise the depth: the paper decomposes the component only.
+constexpr int max_depth_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? 1 : max_depth;
+}
+/// The exit threshold within a part (levels 2 and deeper). Within a limb of even thickness the
+/// signature still falls from the junction to the tip (w_diff up to 0.55 on the generated
+/// shapes, which have no parts of parts), so a part is cut again only above that.
+constexpr double part_exit_threshold = 0.6;
 /// Parts with fewer faces than this fraction of their connected component are merged back.
 constexpr double min_part_size = 0.01;
 /// A branch cut next to an earlier part extends it when their shared boundary is at least this

@@ -41,6 +41,20 @@ struct Decomposition_step
   int extends_part = 0;        ///< > 0: the cut extends this earlier part (a stump), no new part
   std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
   const char* reason = "";     ///< why no part was made
+  int level = 1;               ///< 1 on the component, 2 within a part of level 1, ...
+};
+
+/// One label of the result as a node of the hierarchy of parts (see `max_depth`): level 1 holds
+/// the component's main part and the parts cut from it, level L + 1 the parts cut from a part
+/// of level L, which keeps what was not cut from it. A part at level L thus stands for its own
+/// faces and those of all its descendants.
+struct Segmented_part
+{
+  std::size_t label = 0;
+  long parent = -1;        ///< the label it was cut from; -1 at level 1
+  int level = 1;
+  std::size_t faces = 0;   ///< faces with this very label (descendants excluded)
+  double w_diff = 0;       ///< of the cut that made it (Eq. 12); 0 for a main part of level 1
 };
 
 /// What the boundary refinement (paper section 6) did to one part.
@@ -60,7 +74,8 @@ struct Poisson_segmentation_statistics
   std::size_t parts = 0;                       ///< labels written (the return value)
   std::vector<std::size_t> main_part_labels;   ///< the main part's label, per component (largest first)
   std::size_t decomposition_steps = 0;         ///< passes of the decomposition loop, all components
-  std::vector<Refinement_report> refinements;  ///< one per refined part
+  std::vector<Refinement_report> refinements;  ///< one per refined part, at every level
+  int levels = 0;                              ///< the deepest level with a part
   double seconds_dual_graph = 0;               ///< building the dual graph
   double seconds_decomposition = 0;            ///< the coarse decomposition, all components
   double seconds_refinement = 0;               ///< the graph-cut refinement and the clean-up

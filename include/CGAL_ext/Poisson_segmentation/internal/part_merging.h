@@ -40,11 +40,17 @@ int label_sharing_most_edges(const Dual_graph& d, const std::vector<int>& label,
 
 /// Merges every part (label >= 1) with fewer than `min_faces` faces into the neighbouring part
 /// with which it shares the most dual edges (the main part on ties or when isolated), then
-/// renumbers the labels densely in their original order. Returns the number of labels.
-inline std::size_t merge_small_parts(const Dual_graph& d, std::vector<int>& label, std::size_t min_faces)
+/// renumbers the labels densely in their original order. Returns the number of labels; with
+/// `renumbered`, also the new label of every old one that kept its faces (-1 for the others).
+inline std::size_t merge_small_parts(const Dual_graph& d, std::vector<int>& label, std::size_t min_faces,
+                                     std::vector<int>* renumbered = nullptr)
 {
   int max_label = -1;
   for(int l : label) max_label = (std::max)(max_label, l);
+  if(renumbered) {
+    renumbered->resize(max_label + 1);
+    for(int l = 0; l <= max_label; ++l) (*renumbered)[l] = l;
+  }
   if(max_label < 1) return max_label + 1;
   std::vector<std::size_t> size(max_label + 1, 0);
   for(;;) {
@@ -67,6 +73,8 @@ inline std::size_t merge_small_parts(const Dual_graph& d, std::vector<int>& labe
     if(size[l] > 0 || l == 0) renumber[l] = next++;
   for(int& l : label)
     if(l >= 0) l = renumber[l];
+  if(renumbered)
+    for(int l = 0; l <= max_label; ++l) (*renumbered)[l] = size[l] > 0 || l == 0 ? renumber[l] : -1;
   return static_cast<std::size_t>(next);
 }
 

@@ -10,6 +10,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
 #include <CGAL_ext/Poisson_segmentation/internal/gorelick_decomposition.h>
 #include <CGAL_ext/Poisson_segmentation/internal/part_merging.h>
+#include <CGAL_ext/Poisson_segmentation/internal/part_hierarchy.h>
 #include <CGAL_ext/Poisson_segmentation/internal/recursive_decomposition.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
 #include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
@@ -38,6 +39,8 @@ struct Segmentation_settings
   Decomposition_parameters decomposition;
   Core_face_selection core_selection = defaults::core_face_selection;
   double min_part_size = defaults::min_part_size;
+  int max_depth = defaults::max_depth;
+  double part_exit_threshold = defaults::part_exit_threshold;
   bool refine = defaults::refine_boundaries;
   Refinement_parameters refinement;
   int ring = defaults::signature_ring;
@@ -62,6 +65,9 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
   dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
   s.min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
+  s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), defaults::max_depth_for(dp.strategy));
+  s.part_exit_threshold =
+      choose_parameter(get_parameter(np, internal_np::part_exit_threshold), defaults::part_exit_threshold);
   s.refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
   Refinement_parameters& rp = s.refinement;
   rp.band = choose_parameter(get_parameter(np, internal_np::refinement_band), defaults::refinement_band);
@@ -77,6 +83,11 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
 
   if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
     throw Invalid_input_error("the exit threshold must be in [0, 1]", "exit_threshold");
+  if(!(s.part_exit_threshold >= 0 && s.part_exit_threshold <= 1))
+    throw Invalid_input_error("the parts' exit threshold must be in [0, 1]", "part_exit_threshold");
+  if(s.max_depth < 1)
+    throw Invalid_input_error("the depth of the hierarchy must be at least 1, got " + std::to_string(s.max_depth),
+                              "max_depth");
   if(!(s.min_part_size >= 0 && s.min_part_size < 1))
     throw Invalid_input_error("the minimum part size must be in [0, 1)", "min_part_size");
   if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
@@ -148,6 +159,7 @@ inline std::string describe_cuts(const std::vector<Decomposition_step>& log)
   for(const Decomposition_step& step : log)
     if(step.cut) {
       cuts << (made++ ? ", " : "") << step.w_diff;
+      if(step.level > 1) cuts << " (level " << step.level << ")";
       if(step.extends_part > 0) cuts << " (extends part " << step.extends_part << ")";
     }
   std::ostringstream line;
@@ -156,37 +168,48 @@ inline std::string describe_cuts(const std::vector<Decomposition_step>& log)
 }
 
 // Labels 0..k-1 (main part 0) of the faces with `in_component` of a dual graph that may hold
-// other faces; returns k. `local` is -1 outside the component.
+// other faces; returns k, with the hierarchy's node of every label in `nodes`. `local` is -1
+// outside the component.
 inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g, const std::vector<double>& signature,
                                      const std::vector<char>& in_component, std::size_t component_faces,
                                      const Poisson_signature_result& r, const Voxel_regions& regions,
-                                     const Segmentation_settings& s, std::vector<int>& local,
+                                     const Segmentation_settings& s, std::vector<int>& local, std::vector<Part_node>& nodes,
                                      std::vector<Decomposition_step>& log, Poisson_segmentation_statistics& stats)
 {
-  const std::size_t min_faces = static_cast<std::size_t>(std::ceil(s.min_part_size * component_faces));
-  auto start = std::chrono::steady_clock::now();
-  if(s.method == Segmentation_method::GORELICK)
+  Level_parameters p;
+  p.decomposition = s.decomposition;
+  p.part_exit_threshold = s.part_exit_threshold;
+  p.max_depth = s.max_depth;
+  p.min_faces = static_cast<std::size_t>(std::ceil(s.min_part_size * component_faces));
+  p.refine = s.refine;
+  p.refinement = s.refinement;
+  std::size_t k = 0;
+  std::vector<double> w_diff;
+  if(s.method == Segmentation_method::GORELICK) {
+    const auto start = std::chrono::steady_clock::now();
     gorelick_decomposition(d, signature, in_component, s.gorelick_fraction, local);
-  else {
-    Decomposition_parameters dp = s.decomposition;
-    dp.core_face = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-                       ? deepest_voxel_core_face(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
-                                                 in_component)
-                       : max_signature_face(signature, in_component);
-    recursive_decomposition(d, signature, in_component, dp, local, &log);
+    k = merge_small_parts(d, local, p.min_faces);
+    stats.seconds_decomposition += seconds_since(start);
+    const auto refine_start = std::chrono::steady_clock::now();
+    if(s.refine && k > 1) {
+      for(int part = 1; part < static_cast<int>(k); ++part)
+        stats.refinements.push_back(refine_part_boundary(d, local, part, s.refinement));
+      keep_parts_connected(d, local);
+      k = merge_small_parts(d, local, p.min_faces);
+    }
+    stats.seconds_refinement += seconds_since(refine_start);
+    nodes.assign(k, Part_node());
+    return k;
   }
-  std::size_t k = merge_small_parts(d, local, min_faces);
-  stats.seconds_decomposition += seconds_since(start);
-
-  start = std::chrono::steady_clock::now();
-  if(s.refine && k > 1) {
-    for(int part = 1; part < static_cast<int>(k); ++part)
-      stats.refinements.push_back(refine_part_boundary(d, local, part, s.refinement));
-    keep_parts_connected(d, local);
-    k = merge_small_parts(d, local, min_faces);
-  }
-  stats.seconds_refinement += seconds_since(start);
-  return k;
+  const std::size_t core = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
+                               ? deepest_voxel_core_face(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
+                                                         in_component)
+                               : max_signature_face(signature, in_component);
+  k = decompose_level(d, signature, in_component, core, 1, p, local, w_diff, log, stats);
+  nodes.assign(k, Part_node());
+  for(std::size_t l = 1; l < k; ++l) nodes[l].w_diff = w_diff[l];
+  subdivide_parts(d, signature, local, nodes, 1, p, log, stats);
+  return nodes.size();
 }
 
 // The labels by face index, every component segmented on its own; labels of different
@@ -194,7 +217,8 @@ inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g
 template <typename TriangleMesh, typename NamedParameters>
 std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signature_result& r,
                                     const Segmentation_settings& s, const NamedParameters& np,
-                                    Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log)
+                                    Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
+                                    std::vector<Segmented_part>* hierarchy)
 {
   const Stage_reporter report(s.verbose);
   auto start = std::chrono::steady_clock::now();
@@ -226,6 +250,8 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   Component_problem sub;
 
   std::vector<int> global(n, -1), local;
+  std::vector<Segmented_part> parts;
+  std::vector<Part_node> nodes;
   std::size_t next_label = 0;
   for(std::size_t c : order) {
     const bool whole = components == 1;
@@ -238,7 +264,8 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
 
     std::vector<Decomposition_step> component_log;
     const std::size_t k = segment_component(cd, whole ? r.geometry : sub.geometry, whole ? r.face_signature : sub.signature,
-                                            in_component, faces_of[c].size(), r, regions, s, local, component_log, stats);
+                                            in_component, faces_of[c].size(), r, regions, s, local, nodes, component_log,
+                                            stats);
     stats.decomposition_steps += component_log.size();
     for(Decomposition_step& step : component_log) {
       step.core_face = global_face(step.core_face);
@@ -252,6 +279,15 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
     if(s.refine && k > 1) report("refinement of component ", stats.main_part_labels.size(), ": ", k, " parts after merging");
 
     stats.main_part_labels.push_back(next_label);
+    for(std::size_t l = 0; l < k; ++l) {
+      Segmented_part part;
+      part.label = next_label + l;
+      part.parent = nodes[l].parent < 0 ? -1 : static_cast<long>(next_label) + nodes[l].parent;
+      part.level = nodes[l].level;
+      part.w_diff = nodes[l].w_diff;
+      parts.push_back(part);
+      stats.levels = (std::max)(stats.levels, part.level);
+    }
     for(std::size_t f = 0; f < cd.number_of_faces(); ++f)
       if(in_component[f]) global[global_face(f)] = static_cast<int>(next_label) + local[f];
     next_label += k;
@@ -259,6 +295,9 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   // Faces without geometry (fewer than 3 vertices) join label 0.
   for(int& l : global)
     if(l < 0) l = 0;
+  if(parts.empty()) parts.push_back(Segmented_part());
+  for(int l : global) ++parts[static_cast<std::size_t>(l)].faces;
+  if(hierarchy) *hierarchy = parts;
   stats.components = components;
   stats.parts = (std::max)(next_label, std::size_t(1));
   report("segmentation: ", stats.parts, " parts; decomposition ", stats.seconds_decomposition, " s, refinement ",
