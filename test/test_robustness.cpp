@@ -7,11 +7,15 @@
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
 #include <CGAL_ext/poisson_segmentation.h>
+#include <tools/input_mesh.h>
 
 #include <CGAL/Polygon_mesh_processing/orientation.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include <limits>
 #include <set>
@@ -210,4 +214,51 @@ TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
   // The estimate is filled in and below the limit on an accepted run.
   const auto s = signature_statistics(m);
   EXPECT_GT(s.estimated_bytes, 14.0 * s.grid_size[0] * s.grid_size[1] * s.grid_size[2]);
+}
+
+TEST(Robustness, FastPolygonMeshCheckAgreesWithCGAL)
+{
+  // A closed mesh, then mutations that break it in each way CGAL's check knows (a flipped
+  // triangle, a repeated one, two fans glued at a vertex, an edge of three triangles) or not
+  // (triangles removed: holes, pinched vertices), each compared with CGAL's answer.
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2), 0.2);
+  const std::vector<std::array<std::size_t, 3>> base(soup.triangles.begin(), soup.triangles.end());
+  const std::size_t points = soup.points.size();
+  std::mt19937 random(7);
+  auto pick = [&](std::size_t n) { return std::uniform_int_distribution<std::size_t>(0, n - 1)(random); };
+  std::size_t meshes = 0;
+  for(int trial = 0; trial < 400; ++trial) {
+    auto t = base;
+    const int mutations = trial == 0 ? 0 : 1 + static_cast<int>(pick(3));
+    for(int m = 0; m < mutations; ++m) {
+      switch(pick(5)) {
+      case 0: std::swap(t[pick(t.size())][0], t[pick(t.size())][1]); break; // may also mix two triangles
+      case 1: t.push_back(t[pick(t.size())]); break;
+      case 2: t.erase(t.begin() + static_cast<std::ptrdiff_t>(pick(t.size()))); break;
+      case 3: { // a triangle between a vertex and an edge elsewhere: an extra fan
+        const auto& a = t[pick(t.size())];
+        const auto& b = t[pick(t.size())];
+        if(a[0] != b[0] && a[0] != b[1]) t.push_back({{a[0], b[0], b[1]}});
+        break;
+      }
+      default: { // remove a vertex's whole fan but one triangle
+        const std::size_t v = t[pick(t.size())][0];
+        bool kept_one = false;
+        t.erase(std::remove_if(t.begin(), t.end(), [&](const std::array<std::size_t, 3>& x) {
+                  const bool at = x[0] == v || x[1] == v || x[2] == v;
+                  if(at && !kept_one) { kept_one = true; return false; }
+                  return at;
+                }), t.end());
+      }
+      }
+    }
+    bool distinct = true;
+    for(const auto& x : t) distinct = distinct && x[0] != x[1] && x[1] != x[2] && x[0] != x[2];
+    if(!distinct) continue; // outside both functions' domain here
+    const bool cgal = CGAL::Polygon_mesh_processing::is_polygon_soup_a_polygon_mesh(t);
+    ASSERT_EQ(tools::is_triangle_soup_a_polygon_mesh(t, points), cgal) << "trial " << trial;
+    meshes += cgal;
+  }
+  EXPECT_GT(meshes, 20u); // both answers were met often
+  EXPECT_LT(meshes, 380u);
 }

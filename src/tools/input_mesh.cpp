@@ -33,15 +33,20 @@ std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const s
     representative[order[i]] = same ? representative[order[i - 1]] : order[i];
     if(same) ++in.repairs.merged_points;
   }
-  std::vector<std::array<std::size_t, 3>> triangles;
-  std::map<std::array<std::size_t, 3>, std::size_t> seen; // sorted vertices -> triangle
-  in.input_face.clear();
-  in.stand_in.assign(in.polygons.size(), 0);
-  std::vector<std::size_t> face_of_dropped;
+  // The fan triangles of every face, in order; a triangle on the vertices of an earlier one is
+  // a repeat. Repeats are found by sorting the triangles' sorted vertex triples (no tree).
+  struct Candidate
+  {
+    std::array<std::size_t, 3> triangle, key;
+    std::size_t face;
+  };
+  std::vector<Candidate> candidates;
+  candidates.reserve(in.polygons.size());
+  std::vector<std::size_t> face_of_dropped, ring, distinct;
   for(std::size_t f = 0; f < in.polygons.size(); ++f) {
     const auto& poly = in.polygons[f];
     if(poly.empty()) throw std::runtime_error(name + ": face " + std::to_string(f) + " has no vertices");
-    std::vector<std::size_t> ring;
+    ring.clear();
     for(std::size_t v : poly) {
       if(v >= in.points.size())
         throw std::runtime_error(name + ": face " + std::to_string(f) + " refers to vertex " + std::to_string(v) +
@@ -50,7 +55,7 @@ std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const s
       if(ring.empty() || ring.back() != r) ring.push_back(r);
     }
     while(ring.size() > 1 && ring.front() == ring.back()) ring.pop_back();
-    std::vector<std::size_t> distinct = ring;
+    distinct = ring;
     std::sort(distinct.begin(), distinct.end());
     if(std::unique(distinct.begin(), distinct.end()) - distinct.begin() < 3) {
       ++in.repairs.degenerate_faces;
@@ -58,24 +63,43 @@ std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const s
       continue;
     }
     if(ring.size() > 3) ++in.repairs.polygons_split;
-    bool kept = false;
     for(std::size_t i = 1; i + 1 < ring.size(); ++i) {
       const std::array<std::size_t, 3> t = {{ring[0], ring[i], ring[i + 1]}};
       std::array<std::size_t, 3> key = t;
       std::sort(key.begin(), key.end());
       if(key[0] == key[1] || key[1] == key[2]) continue; // a fan triangle on a repeated vertex
-      const auto found = seen.find(key);
-      if(found != seen.end()) {
-        in.stand_in[f] = found->second;
-        continue;
-      }
-      seen.emplace(key, triangles.size());
-      triangles.push_back(t);
-      in.input_face.push_back(f);
-      kept = true;
+      candidates.push_back({t, key, f});
     }
-    if(!kept) ++in.repairs.duplicate_faces;
   }
+  // first[c]: the earliest candidate on the same vertices as candidate c.
+  std::vector<std::size_t> by_key(candidates.size()), first(candidates.size());
+  for(std::size_t c = 0; c < by_key.size(); ++c) by_key[c] = c;
+  std::sort(by_key.begin(), by_key.end(), [&](std::size_t a, std::size_t b) {
+    return candidates[a].key != candidates[b].key ? candidates[a].key < candidates[b].key : a < b;
+  });
+  for(std::size_t i = 0; i < by_key.size(); ++i)
+    first[by_key[i]] =
+        i > 0 && candidates[by_key[i]].key == candidates[by_key[i - 1]].key ? first[by_key[i - 1]] : by_key[i];
+  std::vector<std::array<std::size_t, 3>> triangles;
+  std::vector<std::size_t> triangle_of(candidates.size());
+  triangles.reserve(candidates.size());
+  in.input_face.clear();
+  in.input_face.reserve(candidates.size());
+  in.stand_in.assign(in.polygons.size(), 0);
+  std::vector<char> kept(in.polygons.size(), 0); // 2: dropped as degenerate
+  for(std::size_t f : face_of_dropped) kept[f] = 2;
+  for(std::size_t c = 0; c < candidates.size(); ++c) {
+    const std::size_t f = candidates[c].face;
+    if(first[c] != c) {
+      in.stand_in[f] = triangle_of[first[c]];
+      continue;
+    }
+    triangle_of[c] = triangles.size();
+    triangles.push_back(candidates[c].triangle);
+    in.input_face.push_back(f);
+    kept[f] = 1;
+  }
+  for(char k : kept) in.repairs.duplicate_faces += k == 0;
   if(triangles.empty()) throw std::runtime_error(name + ": no face has three distinct vertices");
   // A dropped face takes the outputs of a triangle on one of its vertices.
   std::vector<std::size_t> triangle_at(in.points.size(), triangles.size());
@@ -90,11 +114,57 @@ std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const s
   return triangles;
 }
 
+bool is_triangle_soup_a_polygon_mesh(const std::vector<std::array<std::size_t, 3>>& triangles, std::size_t points)
+{
+  // The corners at each vertex v, as the link edge (next, prev) of v's triangle, grouped by v.
+  std::vector<std::size_t> start(points + 1, 0);
+  for(const auto& t : triangles)
+    for(std::size_t v : t) ++start[v + 1];
+  for(std::size_t v = 0; v < points; ++v) start[v + 1] += start[v];
+  std::vector<std::pair<std::size_t, std::size_t>> corner(start[points]);
+  std::vector<std::size_t> fill(start.begin(), start.end() - 1);
+  for(const auto& t : triangles)
+    for(int i = 0; i < 3; ++i) corner[fill[t[i]]++] = {t[(i + 1) % 3], t[(i + 2) % 3]};
+  std::vector<std::size_t> prev;
+  for(std::size_t v = 0; v < points; ++v) {
+    const auto begin = corner.begin() + static_cast<std::ptrdiff_t>(start[v]);
+    const auto end = corner.begin() + static_cast<std::ptrdiff_t>(start[v + 1]);
+    if(begin == end) continue;
+    // Every oriented edge v -> next is a corner at v: each must be there once.
+    std::sort(begin, end);
+    for(auto c = begin + 1; c < end; ++c)
+      if(c->first == (c - 1)->first) return false;
+    // The link of v is then paths and cycles (in and out degrees at most 1): it must be one.
+    prev.clear();
+    for(auto c = begin; c < end; ++c) prev.push_back(c->second);
+    std::sort(prev.begin(), prev.end());
+    auto start_of_path = end;
+    std::size_t path_starts = 0;
+    for(auto c = begin; c < end; ++c)
+      if(!std::binary_search(prev.begin(), prev.end(), c->first)) {
+        ++path_starts;
+        start_of_path = c;
+      }
+    if(path_starts > 1) return false;
+    auto c = start_of_path == end ? begin : start_of_path;
+    std::size_t walked = 0;
+    for(const std::size_t first = c->first; walked < static_cast<std::size_t>(end - begin);) {
+      ++walked;
+      const std::size_t to = c->second;
+      if(to == first) break; // the cycle closed
+      c = std::lower_bound(begin, end, std::make_pair(to, std::size_t(0)));
+      if(c == end || c->first != to) break; // the path ended
+    }
+    if(walked != static_cast<std::size_t>(end - begin)) return false;
+  }
+  return true;
+}
+
 void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name)
 {
   std::vector<Point> points = in.points;
   namespace PMP = CGAL::Polygon_mesh_processing;
-  if(!PMP::is_polygon_soup_a_polygon_mesh(triangles)) {
+  if(!is_triangle_soup_a_polygon_mesh(triangles, points.size())) {
     // Keeps the triangles and their order; duplicates vertices where the soup is not manifold.
     PMP::orient_polygon_soup(points, triangles);
     in.repairs.reoriented = true;

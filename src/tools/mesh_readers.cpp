@@ -9,6 +9,9 @@
 #include <CGAL/IO/io.h>
 
 #include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <string_view>
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
@@ -73,48 +76,132 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
   return "a PLY header without end_header";
 }
 
-std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
-                                  std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
+namespace {
+
+bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f'; }
+
+// Lines of a buffer with their comments removed, and the words of the current line: one pass,
+// no copies, no streams.
+class Line_scanner
 {
-  std::string line;
-  std::size_t line_number = 0;
-  // The next line with content, its comment removed, split into words.
-  auto next_words = [&](std::vector<std::string>& words) {
-    while(std::getline(is, line)) {
-      ++line_number;
-      const std::size_t hash = line.find('#');
-      if(hash != std::string::npos) line.erase(hash);
-      std::istringstream in(line);
-      words.clear();
-      for(std::string w; in >> w;) words.push_back(w);
-      if(!words.empty()) return true;
+public:
+  Line_scanner(const char* begin, const char* end) : m_next(begin), m_end(end) {}
+
+  /// Moves to the next line with a word; false at the end of the buffer.
+  bool next_line()
+  {
+    while(m_next < m_end) {
+      const char* newline = static_cast<const char*>(std::memchr(m_next, '\n', static_cast<std::size_t>(m_end - m_next)));
+      const char* line_end = newline ? newline : m_end;
+      ++m_line_number;
+      const char* hash = static_cast<const char*>(std::memchr(m_next, '#', static_cast<std::size_t>(line_end - m_next)));
+      m_line_begin = m_word = m_next;
+      m_line_end = hash ? hash : line_end;
+      m_next = newline ? newline + 1 : m_end;
+      skip_blanks();
+      if(m_word < m_line_end) return true;
     }
     return false;
-  };
-  auto number = [](const std::string& w, double& x) {
-    char* end = nullptr;
-    x = std::strtod(w.c_str(), &end);
-    return end == w.c_str() + w.size();
-  };
-  auto count = [](const std::string& w, std::uintmax_t& n) {
-    if(w.empty() || w.size() > 18 || w.find_first_not_of("0123456789") != std::string::npos) return false;
-    n = std::stoull(w);
+  }
+
+  /// The next word of the current line, or false at its end.
+  bool word(std::string_view& w)
+  {
+    skip_blanks();
+    if(m_word == m_line_end) return false;
+    const char* begin = m_word;
+    while(m_word < m_line_end && !is_blank(*m_word)) ++m_word;
+    w = std::string_view(begin, static_cast<std::size_t>(m_word - begin));
     return true;
-  };
-  std::vector<std::string> words;
-  if(!next_words(words)) return "the file is empty";
-  const std::string keyword = words[0];
+  }
+
+  /// The words of the current line from its start (for messages).
+  std::size_t words_on_line() const
+  {
+    std::size_t n = 0;
+    for(const char* c = m_line_begin; c < m_line_end;) {
+      while(c < m_line_end && is_blank(*c)) ++c;
+      if(c == m_line_end) break;
+      ++n;
+      while(c < m_line_end && !is_blank(*c)) ++c;
+    }
+    return n;
+  }
+
+  std::size_t line_number() const { return m_line_number; }
+
+private:
+  void skip_blanks()
+  {
+    while(m_word < m_line_end && is_blank(*m_word)) ++m_word;
+  }
+  const char* m_next;
+  const char* m_end;
+  const char* m_line_begin = nullptr;
+  const char* m_line_end = nullptr;
+  const char* m_word = nullptr;
+  std::size_t m_line_number = 0;
+};
+
+// A whole word as a number (what strtod reads, but locale-free and without a copy).
+bool parse_number(std::string_view w, double& x)
+{
+  if(w.size() > 1 && w[0] == '+' && w[1] != '-') w.remove_prefix(1); // from_chars refuses a '+'
+  const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
+  if(r.ec == std::errc::result_out_of_range) { // strtod's answer: +-inf or 0
+    const std::string copy(w);
+    x = std::strtod(copy.c_str(), nullptr);
+    return true;
+  }
+  return r.ec == std::errc() && r.ptr == w.data() + w.size();
+}
+
+// A whole word of at most 18 decimal digits.
+bool parse_count(std::string_view w, std::uintmax_t& n)
+{
+  if(w.empty() || w.size() > 18) return false;
+  n = 0;
+  for(char c : w) {
+    if(c < '0' || c > '9') return false;
+    n = 10 * n + static_cast<std::uintmax_t>(c - '0');
+  }
+  return true;
+}
+
+std::string quoted_start(std::string_view w) { return std::string(w.substr(0, 20)); }
+
+} // namespace
+
+std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
+{
+  // The whole file in one buffer: the size is known (and checked against what the header
+  // announces), so there is one read and no per-line allocation.
+  std::string buffer(static_cast<std::size_t>(size), '\0');
+  is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
+  buffer.resize(static_cast<std::size_t>(is.gcount()));
+  Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
+  auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
+
+  std::string_view w;
+  if(!lines.next_line()) return "the file is empty";
+  lines.word(w);
+  const std::string keyword(w);
   const std::size_t off = keyword.rfind("OFF");
   if(off == std::string::npos || off + 3 != keyword.size() ||
      keyword.substr(0, off).find_first_not_of("STCN4") != std::string::npos)
     return "not an OFF file (no OFF keyword)";
   const bool homogeneous = keyword.substr(0, off).find('4') != std::string::npos;
-  words.erase(words.begin());
-  if(!words.empty() && words[0] == "BINARY") return "binary";
-  if(words.empty() && !next_words(words)) return "truncated: no vertex and face counts";
+  bool more = lines.word(w);
+  if(more && w == "BINARY") return "binary";
+  if(!more) {
+    if(!lines.next_line()) return "truncated: no vertex and face counts";
+    lines.word(w);
+  }
   std::uintmax_t nv = 0, nf = 0;
-  if(words.size() < 2 || !count(words[0], nv) || !count(words[1], nf))
-    return "line " + std::to_string(line_number) + ": not the vertex and face counts";
+  std::string_view second;
+  if(!parse_count(w, nv) || !lines.word(second) || !parse_count(second, nf))
+    return at_line() + ": not the vertex and face counts";
   if(nv + nf > size / 2)
     return "the header announces " + std::to_string(nv + nf) + " elements, more than a file of " +
            std::to_string(size) + " bytes can hold (truncated?)";
@@ -122,28 +209,41 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
   polygons.clear();
   points.reserve(static_cast<std::size_t>(nv));
   polygons.reserve(static_cast<std::size_t>(nf));
+  const std::size_t needed = homogeneous ? 4 : 3;
   for(std::uintmax_t v = 0; v < nv; ++v) {
-    if(!next_words(words)) return "truncated: " + std::to_string(v) + " of " + std::to_string(nv) + " vertices";
+    if(!lines.next_line()) return "truncated: " + std::to_string(v) + " of " + std::to_string(nv) + " vertices";
     double c[4] = {0, 0, 0, 1};
-    const std::size_t needed = homogeneous ? 4 : 3;
-    if(words.size() < needed) return "line " + std::to_string(line_number) + ": a vertex needs " + std::to_string(needed) + " coordinates";
-    for(std::size_t i = 0; i < needed; ++i)
-      if(!number(words[i], c[i])) return "line " + std::to_string(line_number) + ": '" + words[i].substr(0, 20) + "' is not a number";
+    for(std::size_t i = 0; i < needed; ++i) {
+      if(!lines.word(w)) return at_line() + ": a vertex needs " + std::to_string(needed) + " coordinates";
+      if(!parse_number(w, c[i])) {
+        if(lines.words_on_line() < needed) return at_line() + ": a vertex needs " + std::to_string(needed) + " coordinates";
+        return at_line() + ": '" + quoted_start(w) + "' is not a number";
+      }
+    }
     points.emplace_back(c[0] / c[3], c[1] / c[3], c[2] / c[3]);
   }
   for(std::uintmax_t f = 0; f < nf; ++f) {
-    if(!next_words(words)) return "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces";
+    if(!lines.next_line()) return "truncated: " + std::to_string(f) + " of " + std::to_string(nf) + " faces";
+    std::string_view count_word;
+    lines.word(count_word);
     std::uintmax_t n = 0;
-    if(!count(words[0], n) || n + 1 > words.size())
-      return "face " + std::to_string(f) + " announces " + words[0].substr(0, 20) + " vertices (line " +
-             std::to_string(line_number) + ")";
-    std::vector<std::size_t> face(static_cast<std::size_t>(n));
-    for(std::size_t i = 0; i < face.size(); ++i) {
+    auto announces = [&] {
+      return "face " + std::to_string(f) + " announces " + quoted_start(count_word) + " vertices (" + at_line() + ")";
+    };
+    if(!parse_count(count_word, n)) return announces();
+    // A line short of the n indices is reported as such before any index on it (checked only
+    // on the error paths: a second scan of every line would cost a third of the time).
+    std::vector<std::size_t> face;
+    face.reserve(static_cast<std::size_t>((std::min)(n, std::uintmax_t(64))));
+    for(std::uintmax_t i = 0; i < n; ++i) {
+      if(!lines.word(w)) return announces();
       std::uintmax_t id = 0;
-      if(!count(words[i + 1], id)) return "line " + std::to_string(line_number) + ": '" + words[i + 1].substr(0, 20) + "' is not a vertex index";
+      const bool index = parse_count(w, id);
+      if((!index || id >= nv) && lines.words_on_line() < n + 1) return announces();
+      if(!index) return at_line() + ": '" + quoted_start(w) + "' is not a vertex index";
       if(id >= nv)
         return "face " + std::to_string(f) + " refers to vertex " + std::to_string(id) + " of " + std::to_string(nv);
-      face[i] = static_cast<std::size_t>(id);
+      face.push_back(static_cast<std::size_t>(id));
     }
     polygons.push_back(std::move(face));
   }
