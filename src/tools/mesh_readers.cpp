@@ -42,19 +42,27 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
   bool element = false;
   std::string element_name;
   std::uintmax_t announced = 0;
+  int coordinates = 0; // of the vertex element: bit 0 x, 1 y, 2 z, each a float or double
+  auto vertex_problem = [&]() -> std::string {
+    if(element_name != "vertex" || coordinates == 7) return "";
+    return std::string("the vertex element has no coordinate ") + ((coordinates & 1) == 0 ? "x" : (coordinates & 2) == 0 ? "y" : "z");
+  };
   for(std::size_t n = 0; std::getline(is, line); ++n) {
     if(n > 10000) return "a PLY header of more than 10000 lines";
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
     if(keyword == "end_header") {
+      if(const std::string problem = vertex_problem(); !problem.empty()) return problem;
       if(announced > size / 2)
         return "the header announces " + std::to_string(announced) + " elements, more than a file of " +
                std::to_string(size) + " bytes can hold (truncated?)";
       return "";
     }
     if(keyword == "element") {
+      if(const std::string problem = vertex_problem(); !problem.empty()) return problem;
       element = true;
+      element_name.clear();
       long double count = 0;
       if(words >> element_name >> count) {
         if(count < 0) return "a negative element count";
@@ -64,11 +72,19 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
       return "a PLY property before any element";
     else if(keyword == "property" && element_name == "vertex") {
       // CGAL 5.5 reads coordinates as float or double only: another type is a null dereference.
+      // A list named like a coordinate is a null dereference too (found by the fuzzer), and so
+      // would be a coordinate that is missing.
       std::string type, name;
       words >> type >> name;
-      if((name == "x" || name == "y" || name == "z") && type != "float" && type != "double" && type != "float32" &&
-         type != "float64")
-        return "vertex coordinate " + name + " of type " + type + " (CGAL reads float or double)";
+      if(type == "list") {
+        std::string item;
+        words >> item >> name;
+        if(name == "x" || name == "y" || name == "z") return "vertex coordinate " + name + " is a list";
+      } else if(name == "x" || name == "y" || name == "z") {
+        if(type != "float" && type != "double" && type != "float32" && type != "float64")
+          return "vertex coordinate " + name + " of type " + type + " (CGAL reads float or double)";
+        coordinates |= name == "x" ? 1 : name == "y" ? 2 : 4;
+      }
     } else if(keyword != "format" && keyword != "comment" && keyword != "obj_info" && keyword != "property" &&
               !keyword.empty())
       return "an unknown PLY header line '" + line.substr(0, 40) + "'";
