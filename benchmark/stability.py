@@ -8,7 +8,7 @@ compared face by face with the original face nearest each of its faces). Prints,
 
   benchmark/stability.py TOOL MESH.off... [--methods poisson,paper,sdf] [--rotations 3]
       [--noise 0.001] [--sdf-meshes N] [--jobs 2] [--seed 1] [--per-mesh FILE.csv]
-      [--remesher build/bin/remesh_mesh]
+      [--remesher build/bin/remesh_mesh] [--tool-args "--no-refine --depth 1"]
 
 MESH may be a folder (its .off files) or a PSB archive folder's unpacked meshes. SDF is slow
 (seconds per mesh): --sdf-meshes limits it to the first N meshes (default 20).
@@ -140,9 +140,9 @@ def rand_error(a, b):
 METHOD_FLAGS = {"poisson": [], "paper": ["--strategy", "paper"], "sdf": ["--method", "sdf"]}
 
 
-def segment(tool, method, mesh, seg):
-    subprocess.run([tool, "--seg", seg] + METHOD_FLAGS[method] + [mesh], check=True, stdout=subprocess.DEVNULL,
-                   stderr=subprocess.DEVNULL)
+def segment(tool, method, mesh, seg, extra=()):
+    subprocess.run([tool, "--seg", seg] + METHOD_FLAGS[method] + list(extra) + [mesh], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(seg) as f:
         return [int(line) for line in f]
 
@@ -167,13 +167,14 @@ def one_mesh(args, index, path):
         for method in args.methods:
             if method == "sdf" and index >= args.sdf_meshes:
                 continue
-            original = segment(args.tool, method, path, os.path.join(work, "original.seg"))
+            extra = args.tool_args.split() if method != "sdf" else []
+            original = segment(args.tool, method, path, os.path.join(work, "original.seg"), extra)
             for name, f in files:
-                labels = segment(args.tool, method, f, os.path.join(work, "copy.seg"))
+                labels = segment(args.tool, method, f, os.path.join(work, "copy.seg"), extra)
                 rows.append((method, name, os.path.basename(path), rand_error(original, labels),
                              len(set(original)) == len(set(labels))))
             if nearest is not None:
-                labels = segment(args.tool, method, remeshed, os.path.join(work, "copy.seg"))
+                labels = segment(args.tool, method, remeshed, os.path.join(work, "copy.seg"), extra)
                 rows.append((method, "remeshing", os.path.basename(path),
                              rand_error([original[g] for g in nearest], labels), len(set(original)) == len(set(labels))))
     return rows
@@ -191,6 +192,7 @@ def main():
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--per-mesh", help="CSV of every comparison")
     parser.add_argument("--remesher", help="remesh_mesh (built with the benchmarks) for a remeshed copy")
+    parser.add_argument("--tool-args", default="", help="more options for poisson and paper, e.g. '--no-refine'")
     args = parser.parse_args()
     args.methods = args.methods.split(",")
     for m in args.methods:

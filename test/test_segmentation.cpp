@@ -162,6 +162,7 @@ TEST(Segmentation, HierarchyParametersOutOfRangeAreRefused)
   refused(P::max_depth(0), "max_depth");
   refused(P::part_exit_threshold(1.5), "part_exit_threshold");
   refused(P::part_exit_threshold(std::nan("")), "part_exit_threshold");
+  refused(P::core_region_slack(-0.1), "core_region_slack");
 }
 
 TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)

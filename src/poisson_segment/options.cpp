@@ -34,6 +34,8 @@ std::string usage_text()
     "  --depth N             levels of parts: 1 cuts the limbs off the body (the paper), 2 also\n"
     "                        cuts each part again, ... (default " << D::max_depth << "; 1 with --strategy paper)\n"
     "  --part-exit-threshold T  w_diff needed to cut a part at levels 2 and deeper (default " << D::part_exit_threshold << ")\n"
+    "  --core-region-slack S distances are measured from every face within 1 + S of the core\n"
+    "                        face's distance to the deepest voxel (default " << D::core_region_slack << "; 0: the core face alone)\n"
     "  --hierarchy FILE      write the parts' hierarchy as JSON: per label its parent, level,\n"
     "                        w_diff and input faces\n"
     "  --min-part-size F     merge parts under this fraction of the faces (default " << D::min_part_size << ")\n"
@@ -172,6 +174,8 @@ Options parse(int argc, char** argv)
       o.depth = parse_number<int>(a, value(), 1, 64);
     } else if(a == "--part-exit-threshold") {
       o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--core-region-slack") {
+      o.core_region_slack = parse_number<double>(a, value(), -1e-300, 10 + 1e-12);
     } else if(a == "--hierarchy") {
       o.hierarchy_file = value();
     } else if(a == "--min-part-size") {
@@ -254,7 +258,8 @@ std::string message_with_flag(const std::exception& e)
       {"close_holes", "--refuse-open"},        {"signature_ring", "--ring"},
       {"solver_tolerance", "--tolerance"},     {"exit_threshold", "--exit-threshold"},
       {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
-      {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"}};
+      {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"},
+      {"core_region_slack", "--core-region-slack"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

@@ -42,6 +42,7 @@ struct Options
   double exit_threshold = -1; // the strategy's default (`defaults::exit_threshold_for`)
   int depth = 0;              // the strategy's default (`defaults::max_depth_for`)
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
+  double core_region_slack = CGAL_ext::defaults::core_region_slack;
   std::string hierarchy_file;
   double min_part_size = CGAL_ext::defaults::min_part_size;
   double band = CGAL_ext::defaults::refinement_band;

@@ -123,6 +123,7 @@ enum memory_limit_t { memory_limit };
 enum principal_frame_t { principal_frame };
 enum interpolated_signature_t { interpolated_signature };
 enum max_depth_t { max_depth };
+enum core_region_slack_t { core_region_slack };
 enum part_exit_threshold_t { part_exit_threshold };
 enum segmentation_hierarchy_t { segmentation_hierarchy };
 
@@ -196,6 +197,7 @@ CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
 CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
 CGAL_EXT_NAMED_PARAMETER(max_depth)
+CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
 CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
 
@@ -235,6 +237,11 @@ constexpr bool close_holes = true;
 constexpr double exit_threshold = 0.3;
 /// The core face of the package's strategy: robust to junction spikes (README).
 constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
+/// With `NEAREST_TO_DEEPEST_VOXEL`, a positive value measures geodesic distances from every face
+/// whose centroid is within 1 + this of the core face's distance to the deepest voxel, not from
+/// the core face alone. Off by default: 0.2 scores better on the PSB and is steadier under noise,
+/// but cuts the ends off capsule-shaped bodies (README).
+constexpr double core_region_slack = 0;
 /// The paper's exit threshold, the default of the `PAPER` strategy.
 constexpr double paper_exit_threshold = 0.4;
 /// The exit threshold's default depends on the strategy: the paper's is the paper's own.

@@ -71,40 +71,60 @@ inline Voxel_regions voxel_regions(const Voxel_grid& grid, const std::vector<dou
   return r;
 }
 
-/// The face of the component nearest (by centroid) to the deepest inside voxel of the voxel
-/// region that the component's maximum-signature face reads its signature from. Falls back
-/// to the maximum-signature face when no inside voxel is in reach.
-inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const Mesh_geometry& geometry,
-                                           const Voxel_grid& grid, const std::vector<double>& potential,
-                                           const Voxel_regions& regions, int ring, const std::vector<double>& signature,
-                                           const std::vector<char>& in_component)
+/// Where the decomposition of a component starts: the face nearest (by centroid) to the deepest
+/// inside voxel of the voxel region that the component's maximum-signature face reads its
+/// signature from, and the core region: the faces whose centroids are within (1 + `slack`) times
+/// that face's distance from the voxel (none when `slack` is 0). Falls back to the
+/// maximum-signature face, with no region, when no inside voxel is in reach.
+struct Core_choice
 {
-  const std::size_t fallback = max_signature_face(signature, in_component);
-  if(fallback == signature.size()) return fallback;
+  std::size_t face;
+  std::vector<std::size_t> region;
+};
+
+inline Core_choice deepest_voxel_core(const Dual_graph& d, const Mesh_geometry& geometry, const Voxel_grid& grid,
+                                      const std::vector<double>& potential, const Voxel_regions& regions, int ring,
+                                      const std::vector<double>& signature, const std::vector<char>& in_component,
+                                      double slack = 0)
+{
+  Core_choice c{max_signature_face(signature, in_component), {}};
+  if(c.face == signature.size()) return c;
   // The inside voxel of highest U around the fallback face's vertices: a voxel of the right body.
   std::size_t seed = grid.number_of_voxels();
-  for(std::size_t v : geometry.faces[fallback])
+  for(std::size_t v : geometry.faces[c.face])
     grid.for_each_voxel_near(geometry.points[v], ring, [&](std::size_t x) {
       if(grid.is_inside(x) && (seed == grid.number_of_voxels() || potential[x] > potential[seed])) seed = x;
     });
-  if(seed == grid.number_of_voxels()) return fallback;
+  if(seed == grid.number_of_voxels()) return c;
   const std::size_t deepest = regions.deepest[static_cast<std::size_t>(regions.region[seed])];
   const std::size_t nx = static_cast<std::size_t>(grid.size(0)), nxy = nx * static_cast<std::size_t>(grid.size(1));
   const std::array<double, 3> p = {{grid.centre(0, static_cast<int>(deepest % nx)),
                                     grid.centre(1, static_cast<int>((deepest / nx) % static_cast<std::size_t>(grid.size(1)))),
                                     grid.centre(2, static_cast<int>(deepest / nxy))}};
-  std::size_t core = fallback;
+  std::vector<double> squared(d.number_of_faces(), std::numeric_limits<double>::infinity());
   double best = std::numeric_limits<double>::infinity();
   for(std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if(!in_component[f]) continue;
     const auto q = sub(d.centroid[f], p);
-    const double dist = dot3(q, q);
-    if(dist < best) {
-      best = dist;
-      core = f;
+    squared[f] = dot3(q, q);
+    if(squared[f] < best) {
+      best = squared[f];
+      c.face = f;
     }
   }
-  return core;
+  if(slack > 0)
+    for(std::size_t f = 0; f < d.number_of_faces(); ++f)
+      if(squared[f] <= best * (1 + slack) * (1 + slack)) c.region.push_back(f);
+  return c;
+}
+
+/// The core face alone (see `deepest_voxel_core`).
+inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const Mesh_geometry& geometry,
+                                           const Voxel_grid& grid, const std::vector<double>& potential,
+                                           const Voxel_regions& regions, int ring, const std::vector<double>& signature,
+                                           const std::vector<char>& in_component)
+{
+  return deepest_voxel_core(d, geometry, grid, potential, regions, ring, signature, in_component).face;
 }
 
 } // namespace internal

@@ -67,12 +67,14 @@ inline std::vector<double> renumber_values(const std::vector<double>& values, co
 inline std::size_t decompose_level(const Dual_graph& d, const std::vector<double>& signature,
                                    const std::vector<char>& in_component, std::size_t core, int level,
                                    const Level_parameters& p, std::vector<int>& label, std::vector<double>& w_diff,
-                                   std::vector<Decomposition_step>& log, Poisson_segmentation_statistics& stats)
+                                   std::vector<Decomposition_step>& log, Poisson_segmentation_statistics& stats,
+                                   std::vector<std::size_t> core_region = {})
 {
   auto start = std::chrono::steady_clock::now();
   Decomposition_parameters dp = p.decomposition;
   if(level > 1) dp.exit_threshold = p.part_exit_threshold;
   dp.core_face = core;
+  dp.core_region = std::move(core_region);
   std::vector<Decomposition_step> level_log;
   const std::size_t labels = recursive_decomposition(d, signature, in_component, dp, label, &level_log);
   for(Decomposition_step& step : level_log) step.level = level;

@@ -139,6 +139,8 @@ struct Decomposition_parameters
   double stump_boundary_ratio = defaults::stump_boundary_ratio;
   /// The core face; the default (the number of faces or more) is the paper's Eq. 10.
   std::size_t core_face = std::numeric_limits<std::size_t>::max();
+  /// More faces from which geodesic distances are measured, with the core face (the core region).
+  std::vector<std::size_t> core_region;
 };
 
 /// The coarse decomposition of the faces with `in_component[f]` (one connected component):
@@ -162,6 +164,15 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       p.core_face < n && in_component[p.core_face] ? p.core_face : max_signature_face(signature, in_component);
   if(core == n) return 0;
   candidate[core] = 0;
+  std::vector<std::size_t> sources = {core};
+  std::vector<char> in_core(n, 0);
+  in_core[core] = 1;
+  for(std::size_t f : p.core_region)
+    if(f < n && in_component[f] && !in_core[f]) {
+      sources.push_back(f);
+      in_core[f] = 1;
+      candidate[f] = 0;
+    }
 
   std::vector<double> from_core, from_far;
   std::vector<std::size_t> predecessor;
@@ -169,7 +180,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   int parts = 0;
   for(;;) {
     if(!core_distances_valid) {
-      geodesic_distances(d, {core}, remaining, from_core, &predecessor);
+      geodesic_distances(d, sources, remaining, from_core, &predecessor);
       core_distances_valid = true;
     }
     std::size_t far = n;
@@ -208,7 +219,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     const double give_up_radius = (std::max)(radius, from_far[count_peak]);
     std::vector<std::size_t> branch;
     for(std::size_t f = 0; f < n; ++f)
-      if(remaining[f] && from_far[f] < radius) branch.push_back(f);
+      if(remaining[f] && !in_core[f] && from_far[f] < radius) branch.push_back(f);
     step.part_faces = branch.size();
 
     bool accept = split.w_diff >= p.exit_threshold;

@@ -40,6 +40,7 @@ struct Segmentation_settings
   Core_face_selection core_selection = defaults::core_face_selection;
   double min_part_size = defaults::min_part_size;
   int max_depth = defaults::max_depth;
+  double core_region_slack = defaults::core_region_slack;
   double part_exit_threshold = defaults::part_exit_threshold;
   bool refine = defaults::refine_boundaries;
   Refinement_parameters refinement;
@@ -68,6 +69,7 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
   s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), defaults::max_depth_for(dp.strategy));
   s.part_exit_threshold =
       choose_parameter(get_parameter(np, internal_np::part_exit_threshold), defaults::part_exit_threshold);
+  s.core_region_slack = choose_parameter(get_parameter(np, internal_np::core_region_slack), defaults::core_region_slack);
   s.refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
   Refinement_parameters& rp = s.refinement;
   rp.band = choose_parameter(get_parameter(np, internal_np::refinement_band), defaults::refinement_band);
@@ -85,6 +87,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
     throw Invalid_input_error("the exit threshold must be in [0, 1]", "exit_threshold");
   if(!(s.part_exit_threshold >= 0 && s.part_exit_threshold <= 1))
     throw Invalid_input_error("the parts' exit threshold must be in [0, 1]", "part_exit_threshold");
+  if(!(s.core_region_slack >= 0 && s.core_region_slack <= 10))
+    throw Invalid_input_error("the core region's slack must be in [0, 10]", "core_region_slack");
   if(s.max_depth < 1)
     throw Invalid_input_error("the depth of the hierarchy must be at least 1, got " + std::to_string(s.max_depth),
                               "max_depth");
@@ -163,6 +167,7 @@ inline std::string describe_cuts(const std::vector<Decomposition_step>& log)
       if(step.extends_part > 0) cuts << " (extends part " << step.extends_part << ")";
     }
   std::ostringstream line;
+  if(!log.empty()) line << "core face " << log.front().core_face << ", ";
   line << log.size() << " passes, " << made << " cuts, w_diff " << (made ? cuts.str() : std::string("-"));
   return line.str();
 }
@@ -201,11 +206,12 @@ inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g
     nodes.assign(k, Part_node());
     return k;
   }
-  const std::size_t core = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-                               ? deepest_voxel_core_face(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
-                                                         in_component)
-                               : max_signature_face(signature, in_component);
-  k = decompose_level(d, signature, in_component, core, 1, p, local, w_diff, log, stats);
+  // The core face and, with the package's core selection, the core region around it.
+  const Core_choice core = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
+                               ? deepest_voxel_core(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
+                                                    in_component, s.core_region_slack)
+                               : Core_choice{max_signature_face(signature, in_component), {}};
+  k = decompose_level(d, signature, in_component, core.face, 1, p, local, w_diff, log, stats, core.region);
   nodes.assign(k, Part_node());
   for(std::size_t l = 1; l < k; ++l) nodes[l].w_diff = w_diff[l];
   subdivide_parts(d, signature, local, nodes, 1, p, log, stats);
