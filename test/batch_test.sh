@@ -84,5 +84,10 @@ if command -v parallel >/dev/null; then
 else
   echo "GNU parallel not installed: recipe not tested (scripts/setup installs it)"
 fi
+# A compressed mesh in a folder: found, read, its outputs named without .off.gz.
+mkdir -p "$work/gz"
+gzip -c "$work/meshes/tetra.off" >"$work/gz/tetra.off.gz"
+expect "gzip folder exits 0" test "$(status "$tool" --output-dir "$work/gzout" "$work/gz")" -eq 0
+expect "gzip: tetra.seg, the plain file's labels" cmp -s "$work/gzout/tetra.seg" "$work/batch/tetra.seg"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

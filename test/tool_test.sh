@@ -76,6 +76,19 @@ check "bad method" 2 "$tool" --method magic
 check "bad strategy" 2 "$tool" --strategy greedy
 check "bad exit threshold" 2 "$tool" --exit-threshold 2
 check "quads segmented" 0 "$tool" --seg "$work/cube.seg" "$work/cube.off"
+# gzip-compressed input: the same labels; a truncated or mislabelled .gz refused with a reason.
+if command -v gzip >/dev/null; then
+  gzip -c "$work/cube.off" >"$work/cube_gz.off.gz"
+  check "gzip input" 0 "$tool" --seg "$work/cube_gz.seg" "$work/cube_gz.off.gz"
+  expect "gzip input: the plain file's labels" cmp -s "$work/cube.seg" "$work/cube_gz.seg"
+  head -c 40 "$work/cube_gz.off.gz" >"$work/cut.off.gz"
+  check "truncated gzip" 1 "$tool" --seg "$work/cut.seg" "$work/cut.off.gz"
+  expect "truncated gzip message" grep -q "truncated gzip data" "$work/err"
+  expect "truncated gzip: no output" test ! -e "$work/cut.seg"
+  cp "$work/cube.off" "$work/plain.off.gz"
+  check "not gzip data" 1 "$tool" "$work/plain.off.gz"
+  expect "not gzip message" grep -q "not gzip data" "$work/err"
+fi
 expect "one label per quad" test "$(wc -l <"$work/cube.seg")" -eq 6
 
 check "generated shape" 0 "$tool" --json --seg "$work/gen.seg"

@@ -74,7 +74,7 @@ int run_batch(const Options& o)
   // One output name per mesh: two inputs of the same name would overwrite each other.
   std::map<std::string, std::string> stem_of;
   for(const std::string& m : meshes) {
-    const std::string stem = fs::path(m).stem().string();
+    const std::string stem = tools::mesh_name(m);
     const auto found = stem_of.emplace(stem, m);
     if(!found.second) throw Usage_error("'" + found.first->second + "' and '" + m + "' would both write " + stem + ".*");
   }
@@ -90,7 +90,7 @@ int run_batch(const Options& o)
       Options one = o;
       one.mesh = meshes[i];
       one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
-      const std::string base = (fs::path(o.output_dir) / fs::path(meshes[i]).stem()).string();
+      const std::string base = (fs::path(o.output_dir) / tools::mesh_name(meshes[i])).string();
       if(o.formats.count("seg")) one.seg_file = base + ".seg";
       if(o.formats.count("ply")) one.ply_file = base + ".ply";
       if(o.formats.count("signature")) one.signature_file = base + ".sig";

@@ -2,6 +2,7 @@
 
 #include <tools/input_mesh.h>
 #include <tools/generated_shapes.h>
+#include <tools/gzip_file.h>
 
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
@@ -13,7 +14,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace tools {
@@ -186,13 +187,23 @@ Input_mesh read_input_mesh(const std::string& path)
   const std::string format = mesh_format(path);
   if(format.empty())
     throw std::runtime_error(path + ": unknown extension '" + fs::path(path).extension().string() +
-                             "' (OFF, OBJ, PLY or STL)");
+                             "' (OFF, OBJ, PLY or STL, each also gzip-compressed as .gz)");
   Input_mesh in;
-  std::ifstream file(path, std::ios::binary);
-  if(!file || file.peek() == std::ifstream::traits_type::eof())
-    throw std::runtime_error(path + (file ? ": the file is empty" : ": cannot open it"));
-  if(const std::string problem = read_polygon_soup(file, format, fs::file_size(path, ec), in.points, in.polygons); !problem.empty())
-    throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
+  std::string problem;
+  if(is_gzip_path(path)) {
+    // Decompressed in memory, then read by the same checked readers as a plain file.
+    const std::uintmax_t limit = std::uintmax_t(1) << 34; // 16 GiB
+    std::string data = read_gzip_file(path, limit);
+    const std::uintmax_t size = data.size();
+    std::istringstream content(std::move(data));
+    problem = read_polygon_soup(content, format, size, in.points, in.polygons);
+  } else {
+    std::ifstream file(path, std::ios::binary);
+    if(!file || file.peek() == std::ifstream::traits_type::eof())
+      throw std::runtime_error(path + (file ? ": the file is empty" : ": cannot open it"));
+    problem = read_polygon_soup(file, format, fs::file_size(path, ec), in.points, in.polygons);
+  }
+  if(!problem.empty()) throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
   std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
   build_mesh(in, triangles, path);
   return in;
@@ -200,11 +211,18 @@ Input_mesh read_input_mesh(const std::string& path)
 
 std::string mesh_format(const std::string& path)
 {
-  std::string extension = std::filesystem::path(path).extension().string();
+  const std::filesystem::path name = is_gzip_path(path) ? std::filesystem::path(path).stem() : std::filesystem::path(path);
+  std::string extension = name.extension().string();
   for(char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for(const char* format : {"off", "obj", "ply", "stl"})
     if(extension == std::string(".") + format) return format;
   return "";
+}
+
+std::string mesh_name(const std::string& path)
+{
+  const std::filesystem::path name = is_gzip_path(path) ? std::filesystem::path(path).stem() : std::filesystem::path(path);
+  return name.stem().string();
 }
 
 Input_mesh generated_input_mesh()

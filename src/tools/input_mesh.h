@@ -58,13 +58,16 @@ bool is_triangle_soup_a_polygon_mesh(const std::vector<std::array<std::size_t, 3
 /// Builds `in.mesh` from the triangles; orients the soup first when it is not a polygon mesh.
 void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name);
 
-/// Reads OFF, OBJ, PLY or STL (by extension) through CGAL's IO; throws std::runtime_error with a
+/// Reads OFF, OBJ, PLY or STL (by extension, each also as .gz) through the checked readers; throws std::runtime_error with a
 /// one-line reason on a missing, unreadable, empty or invalid file.
 Input_mesh read_input_mesh(const std::string& path);
 
 /// The format of `path` by its extension, in lower case ("off", "obj", "ply" or "stl"), or ""
-/// for any other file.
+/// for any other file; a ".gz" after the extension is the file compressed ("mesh.off.gz": "off").
 std::string mesh_format(const std::string& path);
+
+/// The file name without its folder, ".gz" and the format's extension ("a/mesh.off.gz": "mesh").
+std::string mesh_name(const std::string& path);
 
 /// The tool's input when given no file: a generated torso with five limbs, its parts known.
 Input_mesh generated_input_mesh();
