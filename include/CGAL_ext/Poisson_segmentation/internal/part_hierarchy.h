@@ -61,6 +61,26 @@ inline std::vector<double> renumber_values(const std::vector<double>& values, co
   return out;
 }
 
+// The boundary of every part (label >= 1 of `k`) refined (paper section 6), labels made
+// connected and small parts merged again; returns the number of labels, `renumbered` as
+// `merge_small_parts` gives it (the identity when nothing was refined).
+inline std::size_t refine_level(const Dual_graph& d, std::vector<int>& label, std::size_t k, const Level_parameters& p,
+                                Poisson_segmentation_statistics& stats, std::vector<int>* renumbered = nullptr)
+{
+  if(renumbered) {
+    renumbered->resize(k);
+    for(std::size_t l = 0; l < k; ++l) (*renumbered)[l] = static_cast<int>(l);
+  }
+  if(!p.refine || k < 2) return k;
+  const auto start = std::chrono::steady_clock::now();
+  for(int part = 1; part < static_cast<int>(k); ++part)
+    stats.refinements.push_back(refine_part_boundary(d, label, part, p.refinement));
+  keep_parts_connected(d, label);
+  k = merge_small_parts(d, label, p.min_faces, renumbered);
+  stats.seconds_refinement += seconds_since(start);
+  return k;
+}
+
 // One level on the faces with `in_component` (one connected piece of `d`): decomposed from
 // `core`, small parts merged, every part's boundary refined, labels made connected. Returns the
 // number of labels (main part 0); `w_diff` gets the w_diff of each part's cut.
@@ -84,15 +104,8 @@ inline std::size_t decompose_level(const Dual_graph& d, const std::vector<double
   w_diff = renumber_values(cut_w_diffs(level_log, labels), renumbered, k);
   stats.seconds_decomposition += seconds_since(start);
 
-  start = std::chrono::steady_clock::now();
-  if(p.refine && k > 1) {
-    for(int part = 1; part < static_cast<int>(k); ++part)
-      stats.refinements.push_back(refine_part_boundary(d, label, part, p.refinement));
-    keep_parts_connected(d, label);
-    k = merge_small_parts(d, label, p.min_faces, &renumbered);
-    w_diff = renumber_values(w_diff, renumbered, k);
-  }
-  stats.seconds_refinement += seconds_since(start);
+  k = refine_level(d, label, k, p, stats, &renumbered);
+  w_diff = renumber_values(w_diff, renumbered, k);
   return k;
 }
 

@@ -118,20 +118,14 @@ inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const
                               const std::vector<std::size_t>& faces, std::vector<std::size_t>& local_face,
                               std::vector<std::size_t>& local_vertex, Component_problem& p)
 {
-  const std::size_t m = faces.size(), none = local_face.size();
-  for(std::size_t i = 0; i < m; ++i) local_face[faces[i]] = i;
+  restrict_dual_graph(d, faces, local_face, p.dual);
+  const std::size_t m = faces.size();
   p.geometry = Mesh_geometry();
   p.geometry.faces.resize(m);
   p.signature.resize(m);
-  p.dual.centroid.resize(m);
-  p.dual.normal.resize(m);
-  p.dual.area.resize(m);
   std::vector<std::size_t> used;
-  std::vector<std::pair<std::size_t, std::size_t>> ends;
-  std::vector<Dual_edge> props;
   for(std::size_t i = 0; i < m; ++i) {
-    const std::size_t f = faces[i];
-    for(std::size_t v : g.faces[f]) {
+    for(std::size_t v : g.faces[faces[i]]) {
       if(local_vertex[v] == 0) {
         used.push_back(v);
         p.geometry.points.push_back(g.points[v]);
@@ -139,19 +133,9 @@ inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const
       }
       p.geometry.faces[i].push_back(local_vertex[v] - 1);
     }
-    p.signature[i] = signature[f];
-    p.dual.centroid[i] = d.centroid[f];
-    p.dual.normal[i] = d.normal[f];
-    p.dual.area[i] = d.area[f];
-    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
-      if(local_face[h] == none) return;
-      ends.emplace_back(i, local_face[h]);
-      props.push_back(e);
-    });
+    p.signature[i] = signature[faces[i]];
   }
-  p.dual.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m);
   for(std::size_t v : used) local_vertex[v] = 0;
-  for(std::size_t f : faces) local_face[f] = none;
 }
 
 // The decomposition's log of one component as one verbose line.
@@ -188,30 +172,21 @@ inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g
   p.min_faces = static_cast<std::size_t>(std::ceil(s.min_part_size * component_faces));
   p.refine = s.refine;
   p.refinement = s.refinement;
-  std::size_t k = 0;
-  std::vector<double> w_diff;
   if(s.method == Segmentation_method::GORELICK) {
     const auto start = std::chrono::steady_clock::now();
     gorelick_decomposition(d, signature, in_component, s.gorelick_fraction, local);
-    k = merge_small_parts(d, local, p.min_faces);
+    const std::size_t coarse = merge_small_parts(d, local, p.min_faces);
     stats.seconds_decomposition += seconds_since(start);
-    const auto refine_start = std::chrono::steady_clock::now();
-    if(s.refine && k > 1) {
-      for(int part = 1; part < static_cast<int>(k); ++part)
-        stats.refinements.push_back(refine_part_boundary(d, local, part, s.refinement));
-      keep_parts_connected(d, local);
-      k = merge_small_parts(d, local, p.min_faces);
-    }
-    stats.seconds_refinement += seconds_since(refine_start);
-    nodes.assign(k, Part_node());
-    return k;
+    nodes.assign(refine_level(d, local, coarse, p, stats), Part_node());
+    return nodes.size();
   }
   // The core face and, with the package's core selection, the core region around it.
   const Core_choice core = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
                                ? deepest_voxel_core(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
                                                     in_component, s.core_region_slack)
                                : Core_choice{max_signature_face(signature, in_component), {}};
-  k = decompose_level(d, signature, in_component, core.face, 1, p, local, w_diff, log, stats, core.region);
+  std::vector<double> w_diff;
+  const std::size_t k = decompose_level(d, signature, in_component, core.face, 1, p, local, w_diff, log, stats, core.region);
   nodes.assign(k, Part_node());
   for(std::size_t l = 1; l < k; ++l) nodes[l].w_diff = w_diff[l];
   subdivide_parts(d, signature, local, nodes, 1, p, log, stats);
