@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// libFuzzer target: bytes as a mesh file (OFF, OBJ, PLY or STL, told by its first bytes),
+// libFuzzer target: bytes as a mesh file (OFF, OBJ, PLY or STL, told by its first bytes, or
+// any of them gzip-compressed),
 // through the tool's reader and repairs, then poisson_segmentation() on a small grid. Any
 // outcome but a result or a documented exception (a crash, a sanitizer report, a hang) is a bug.
 
+#include <tools/gzip_file.h>
 #include <tools/input_mesh.h>
 #include <tools/mesh_readers.h>
 
@@ -32,7 +34,15 @@ bool read_soup(const std::string& bytes, tools::Input_mesh& in)
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
-  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  std::string bytes(reinterpret_cast<const char*>(data), size);
+  // Gzip data is decompressed first, as the tool does for a .gz file (with a small limit).
+  if(tools::has_gzip_magic(bytes)) {
+    try {
+      bytes = tools::gunzip(bytes, 1 << 20);
+    } catch(const std::runtime_error&) {
+      return 0;
+    }
+  }
   tools::Input_mesh in;
   if(!read_soup(bytes, in)) return 0;
   // Small inputs only: the target looks for crashes, not for slow large meshes.
