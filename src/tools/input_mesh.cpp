@@ -7,6 +7,7 @@
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <Eigen/Eigenvalues>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <algorithm>
@@ -21,7 +22,10 @@ namespace tools {
 
 std::vector<std::array<std::size_t, 3>> triangulate_soup(Input_mesh& in, const std::string& name)
 {
-  if(in.polygons.empty()) throw std::runtime_error(name + ": the mesh has no faces");
+  if(in.polygons.empty())
+    throw std::runtime_error(in.points.empty() ? name + ": the mesh is empty (no points, no faces)"
+                                               : name + ": a point cloud of " + std::to_string(in.points.size()) +
+                                                     " points: this tool needs a surface mesh");
   for(const Point& p : in.points)
     if(!(std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z())))
       throw std::runtime_error(name + ": a vertex has a non-finite coordinate");
@@ -216,6 +220,27 @@ std::string mesh_format(const std::string& path)
   for(char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for(const char* format : {"off", "obj", "ply", "stl"})
     if(extension == std::string(".") + format) return format;
+  return "";
+}
+
+std::string flat_shape(const Input_mesh& in)
+{
+  const std::size_t n = in.points.size();
+  if(n == 0) return "";
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for(const Point& p : in.points) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
+  mean /= static_cast<double>(n);
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for(const Point& p : in.points) {
+    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / static_cast<double>(n));
+  const Eigen::Vector3d spread = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt(); // ascending
+  const std::string points = std::to_string(n) + " points";
+  if(!(spread[2] > 0)) return "all " + points + " coincide: there is no surface";
+  if(spread[1] <= 1e-9 * spread[2]) return "all " + points + " lie on one line: there is no surface";
+  if(spread[0] <= 1e-9 * spread[2]) return "a flat surface: all " + points + " lie in one plane, so it encloses no volume";
   return "";
 }
 

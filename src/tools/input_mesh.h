@@ -66,6 +66,10 @@ Input_mesh read_input_mesh(const std::string& path);
 /// for any other file; a ".gz" after the extension is the file compressed ("mesh.off.gz": "off").
 std::string mesh_format(const std::string& path);
 
+/// Why the input can hold no volume when its points are coincident, collinear or coplanar (to
+/// the precision of their spread), or "" when they span space.
+std::string flat_shape(const Input_mesh& in);
+
 /// The file name without its folder, ".gz" and the format's extension ("a/mesh.off.gz": "mesh").
 std::string mesh_name(const std::string& path);
 
