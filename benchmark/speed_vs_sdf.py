@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Whole-process and per-stage times and peak memory of poisson_segment (ours, defaults) and
+"""Whole-process (wall clock, as a user runs it) and per-stage times and peak memory of poisson_segment (ours, defaults) and
 CGAL's SDF segmentation (poisson_segment --method sdf, CGAL's defaults) on the same meshes,
 interleaved run by run, medians. Usage:
 
@@ -7,16 +7,19 @@ interleaved run by run, medians. Usage:
 
 Options: --repeat N (default 3; meshes over 100k faces run once), --markdown FILE.
 Prints a Markdown table and the growth exponents (time ~ faces^b, least squares in log-log)."""
-import gzip, json, math, os, shutil, statistics, subprocess, sys, tempfile
+import gzip, json, math, os, shutil, statistics, subprocess, sys, tempfile, time
 
 
 def run(tool, mesh, method):
+    start = time.perf_counter()
     r = subprocess.run(["/usr/bin/time", "-f", "%M", tool, "--json", "--method", method, mesh],
                        capture_output=True, text=True)
+    wall = time.perf_counter() - start  # what a user waits for: start, read, segment, exit
     if r.returncode != 0:
         raise RuntimeError(f"{mesh} ({method}): {r.stderr.strip()}")
     info = json.loads(r.stdout.strip().splitlines()[-1])
     info["peak_mb"] = int(r.stderr.strip().splitlines()[-1]) / 1024
+    info["wall"] = wall
     return info
 
 
@@ -56,6 +59,8 @@ def main():
                 "mesh": os.path.basename(mesh), "faces": first["faces"], "runs": n,
                 "ours": med("poisson", "total"), "sdf": med("sdf", "total"),
                 "read": med("poisson", "read"),
+                "ours_wall": statistics.median(r["wall"] for r in runs["poisson"]),
+                "sdf_wall": statistics.median(r["wall"] for r in runs["sdf"]),
                 "stages": {k: med("poisson", k) for k in ("voxelize", "solve", "signature", "dual_graph", "decomposition", "refinement")},
                 "sdf_values": med("sdf", "sdf_values"), "sdf_segmentation": med("sdf", "sdf_segmentation"),
                 "ours_mb": statistics.median(r["peak_mb"] for r in runs["poisson"]),
@@ -67,21 +72,25 @@ def main():
     finally:
         shutil.rmtree(tmp)
     out = []
-    out.append("| mesh | faces | ours s (read excluded) | SDF s (read excluded) | SDF / ours | ours: voxelize + solve + signature / dual graph / decomposition / refinement | SDF: values / segmentation | peak MB ours / SDF | parts ours / SDF |")
-    out.append("|---|---:|---:|---:|---:|---|---|---:|---:|")
+    out.append("| mesh | faces | ours s (read excluded) | SDF s (read excluded) | SDF / ours | ours: voxelize + solve + signature / dual graph / decomposition / refinement | SDF: values / segmentation | peak MB ours / SDF | parts ours / SDF | read s | whole process s ours / SDF | whole SDF / ours |")
+    out.append("|---|---:|---:|---:|---:|---|---|---:|---:|---:|---:|---:|")
     for r in rows:
         ours, sdf = r["ours"] - r["read"], r["sdf"] - r["read"]
         st = r["stages"]
         out.append(f"| {r['mesh']} | {r['faces']} | {ours:.3f} | {sdf:.2f} | {sdf / ours:.0f}x | "
                    f"{st['voxelize'] + st['solve'] + st['signature']:.3f} / {st['dual_graph']:.3f} / {st['decomposition']:.3f} / {st['refinement']:.3f} | "
-                   f"{r['sdf_values']:.2f} / {r['sdf_segmentation']:.2f} | {r['ours_mb']:.0f} / {r['sdf_mb']:.0f} | {r['parts']} / {r['sdf_parts']} |")
+                   f"{r['sdf_values']:.2f} / {r['sdf_segmentation']:.2f} | {r['ours_mb']:.0f} / {r['sdf_mb']:.0f} | {r['parts']} / {r['sdf_parts']} | "
+                   f"{r['read']:.3f} | {r['ours_wall']:.3f} / {r['sdf_wall']:.2f} | {r['sdf_wall'] / r['ours_wall']:.0f}x |")
     if len(rows) >= 2:
         faces = [r["faces"] for r in rows]
         out.append("")
         out.append(f"Growth with the face count (time ~ faces^b): ours b = {slope(faces, [r['ours'] - r['read'] for r in rows]):.2f}, "
                    f"SDF b = {slope(faces, [r['sdf'] - r['read'] for r in rows]):.2f}; "
                    f"median SDF/ours {statistics.median((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x, "
-                   f"smallest {min((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x.")
+                   f"smallest {min((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x. "
+                   f"Whole process (as a user runs it, read and process start included): median SDF/ours "
+                   f"{statistics.median(r['sdf_wall'] / r['ours_wall'] for r in rows):.0f}x, "
+                   f"smallest {min(r['sdf_wall'] / r['ours_wall'] for r in rows):.0f}x.")
     text = "\n".join(out) + "\n"
     print(text)
     if markdown:
