@@ -7,8 +7,9 @@
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
-#include <Eigen/Eigenvalues>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cctype>
