@@ -148,6 +148,20 @@ TEST(Segmentation, PartsOfPartsRefineTheFirstLevel)
   for(const auto& part : paper_tree) EXPECT_EQ(part.level, 1);
 }
 
+TEST(Segmentation, TheCoreRegionIsNeverCut)
+{
+  // Distances are measured from the core region, which stays in the main part: a region of every
+  // face leaves nothing to cut; a small one still finds the limbs of the generated shape.
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
+  const Mesh m = to_mesh(soup);
+  std::size_t all_core = 0, small_core = 0;
+  segment(m, P::core_region_slack(10.0) | P::max_depth(1), &all_core);
+  EXPECT_EQ(all_core, 1u);
+  const auto labels = segment(m, P::core_region_slack(0.05) | P::max_depth(1), &small_core);
+  EXPECT_GE(small_core, 5u);
+  EXPECT_LT(CGAL_ext::rand_index_error(labels, known_labels(soup)), 0.1);
+}
+
 TEST(Segmentation, HierarchyParametersOutOfRangeAreRefused)
 {
   const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2)));
@@ -345,9 +359,11 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
   std::vector<int> label;
   CGAL_ext::internal::Decomposition_parameters p;
   // The default core face (Eq. 10's lands on a junction spike of these shapes, see the README).
-  p.core_face = CGAL_ext::internal::deepest_voxel_core_face(
-      dual, r.geometry, r.grid, r.solution.potential, CGAL_ext::internal::voxel_regions(r.grid, r.solution.potential),
-      CGAL_ext::defaults::signature_ring, signature, all);
+  p.core_face = CGAL_ext::internal::deepest_voxel_core(
+                    dual, r.geometry, r.grid, r.solution.potential,
+                    CGAL_ext::internal::voxel_regions(r.grid, r.solution.potential), CGAL_ext::defaults::signature_ring,
+                    signature, all)
+                    .face;
   CGAL_ext::internal::recursive_decomposition(dual, signature, all, p, label);
   std::size_t parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
   for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::internal::refine_part_boundary(dual, label, part, {});

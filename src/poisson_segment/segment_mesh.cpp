@@ -36,11 +36,6 @@ Mesh_result segment_mesh(const Options& o)
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
   std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
-  // The library says there is no inside voxel; the tool can say why when the shape is flat.
-  auto explained = [&](const CGAL_ext::Invalid_input_error& e) {
-    const std::string flat = e.parameter() == "voxel_resolution" ? tools::flat_shape(in) : std::string();
-    if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
-  };
   if(o.signature_only || !o.signature_file.empty() || o.method != "sdf") try {
     auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
     if(o.signature_only || o.method == "sdf") {
@@ -62,7 +57,9 @@ Mesh_result segment_mesh(const Options& o)
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
   } catch(const CGAL_ext::Invalid_input_error& e) {
-    explained(e);
+    // The library says there is no inside voxel; the tool can say why when the shape is flat.
+    const std::string flat = e.parameter() == "voxel_resolution" ? tools::flat_shape(in) : std::string();
+    if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
     throw;
   }
   if(o.method == "sdf" && !o.signature_only) {

@@ -10,11 +10,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <cstring>
-#include <string_view>
 #include <cstdlib>
+#include <cstring>
 #include <iostream>
 #include <sstream>
+#include <string_view>
 #include <stdexcept>
 
 namespace tools {

@@ -101,30 +101,23 @@ inline Core_choice deepest_voxel_core(const Dual_graph& d, const Mesh_geometry& 
   const std::array<double, 3> p = {{grid.centre(0, static_cast<int>(deepest % nx)),
                                     grid.centre(1, static_cast<int>((deepest / nx) % static_cast<std::size_t>(grid.size(1)))),
                                     grid.centre(2, static_cast<int>(deepest / nxy))}};
-  std::vector<double> squared(d.number_of_faces(), std::numeric_limits<double>::infinity());
+  auto squared_distance = [&](std::size_t f) {
+    const auto q = sub(d.centroid[f], p);
+    return dot3(q, q);
+  };
   double best = std::numeric_limits<double>::infinity();
   for(std::size_t f = 0; f < d.number_of_faces(); ++f) {
     if(!in_component[f]) continue;
-    const auto q = sub(d.centroid[f], p);
-    squared[f] = dot3(q, q);
-    if(squared[f] < best) {
-      best = squared[f];
+    const double s = squared_distance(f);
+    if(s < best) {
+      best = s;
       c.face = f;
     }
   }
   if(slack > 0)
     for(std::size_t f = 0; f < d.number_of_faces(); ++f)
-      if(squared[f] <= best * (1 + slack) * (1 + slack)) c.region.push_back(f);
+      if(in_component[f] && squared_distance(f) <= best * (1 + slack) * (1 + slack)) c.region.push_back(f);
   return c;
-}
-
-/// The core face alone (see `deepest_voxel_core`).
-inline std::size_t deepest_voxel_core_face(const Dual_graph& d, const Mesh_geometry& geometry,
-                                           const Voxel_grid& grid, const std::vector<double>& potential,
-                                           const Voxel_regions& regions, int ring, const std::vector<double>& signature,
-                                           const std::vector<char>& in_component)
-{
-  return deepest_voxel_core(d, geometry, grid, potential, regions, ring, signature, in_component).face;
 }
 
 } // namespace internal
