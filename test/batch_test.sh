@@ -89,5 +89,72 @@ mkdir -p "$work/gz"
 gzip -c "$work/meshes/tetra.off" >"$work/gz/tetra.off.gz"
 expect "gzip folder exits 0" test "$(status "$tool" --output-dir "$work/gzout" "$work/gz")" -eq 0
 expect "gzip: tetra.seg, the plain file's labels" cmp -s "$work/gzout/tetra.seg" "$work/batch/tetra.seg"
+
+# Isolation: a mesh whose process dies (here killed by the test with SIGSEGV, as by a crash, and
+# SIGKILL, as by the out-of-memory killer) is reported with its signal; the batch goes on.
+mkdir -p "$work/slow"
+for m in a b c; do cp "$work/meshes/torso5.ply" "$work/slow/$m.ply"; done
+child_of() { # child_of PARENT [EXCEPT]: waits for a child process of PARENT other than EXCEPT
+  local k c
+  for k in $(seq 1000); do
+    c=$(pgrep -P "$1" | grep -vx "${2:-0}" | head -1)
+    if [ -n "$c" ]; then echo "$c"; return; fi
+    sleep 0.01
+  done
+}
+"$tool" --output-dir "$work/iso" --formats seg,ply --resolution 300 "$work/slow" 2>"$work/iso.err" &
+parent=$!
+first=$(child_of "$parent")
+kill -SEGV "$first"
+kill -KILL "$(child_of "$parent" "$first")"
+wait "$parent"
+expect "isolation: exit 1" test $? -eq 1
+expect "isolation: SIGSEGV reported" grep -q '"mesh": ".*a.ply", "status": "crashed", "signal": "SIGSEGV"' "$work/iso/summary.jsonl"
+expect "isolation: SIGKILL reported" grep -q '"mesh": ".*b.ply", "status": "crashed", "signal": "SIGKILL"' "$work/iso/summary.jsonl"
+expect "isolation: the next mesh segmented" grep -q '"mesh": ".*c.ply".*"status": "ok"' "$work/iso/summary.jsonl"
+expect "isolation: c.seg and c.ply written" test -s "$work/iso/c.seg" -a -s "$work/iso/c.ply"
+expect "isolation: no outputs of the killed meshes" test -z "$(ls "$work/iso" | grep -v '^c\.\|summary')"
+expect "isolation: the reason on stderr" grep -q "a.ply: crashed: its process was killed by SIGSEGV" "$work/iso.err"
+
+# --timeout: the slow mesh is stopped, has no outputs, and the batch goes on.
+expect "timeout: exit 1" test "$(status "$tool" --output-dir "$work/late" --timeout 0.05 "$work/slow/a.ply" "$work/meshes/tetra.off")" -eq 1
+expect "timeout: status" grep -q '"mesh": ".*a.ply", "status": "timeout", "error": "stopped after 0.05 s (--timeout)"' "$work/late/summary.jsonl"
+expect "timeout: the next mesh has its line" grep -q '"mesh": ".*tetra.off"' "$work/late/summary.jsonl"
+expect "timeout: no outputs" test ! -e "$work/late/a.seg" -a -z "$(find "$work/late" -name '*.tmp~')"
+
+# SIGTERM and SIGINT stop a batch: the meshes in flight are killed and reported, no partial file
+# is left, the summary is written, the exit status is 128 + the signal; --resume then goes on.
+for signal in TERM INT; do
+  rm -rf "$work/stop"
+  "$tool" --output-dir "$work/stop" --jobs 2 --resolution 300 "$work/slow" 2>"$work/stop.err" &
+  parent=$!
+  first=$(child_of "$parent")
+  child_of "$parent" "$first" >/dev/null
+  kill -$signal "$parent"
+  wait "$parent"
+  rc=$?
+  expect "SIG$signal: exit 128 + signal" test $rc -eq $((128 + $(kill -l $signal)))
+  expect "SIG$signal: in-flight meshes interrupted" test "$(grep -c '"status": "interrupted"' "$work/stop/summary.jsonl")" -eq 2
+  expect "SIG$signal: no partial files" test -z "$(ls "$work/stop" | grep -v '^summary.jsonl$')"
+  expect "SIG$signal: says so" grep -q "interrupted by SIG$signal: 0 of 3 meshes segmented; .* --resume" "$work/stop.err"
+done
+expect "resume: exit 0" test "$(status "$tool" --output-dir "$work/stop" --jobs 2 --resume "$work/slow")" -eq 0
+expect "resume: nothing was done" grep -q "resuming: 0 of 3 meshes already segmented" "$work/err"
+expect "resume: every mesh ok" test "$(grep -c '"status": "ok"' "$work/stop/summary.jsonl")" -eq 3
+for m in a b c; do
+  expect "resume: $m.seg as a whole run's" cmp -s "$work/stop/$m.seg" "$work/batch/torso5.seg"
+done
+# An output removed and the summary's last line cut short (as by a killed run): only those redone.
+before=$(stat -c %y "$work/stop/a.seg")
+rm "$work/stop/b.seg"
+head -c -40 "$work/stop/summary.jsonl" >"$work/cut.jsonl" && mv "$work/cut.jsonl" "$work/stop/summary.jsonl"
+expect "resume after a kill: exit 0" test "$(status "$tool" --output-dir "$work/stop" --resume "$work/slow")" -eq 0
+expect "resume after a kill: a kept" grep -q "resuming: 1 of 3 meshes already segmented" "$work/err"
+expect "resume after a kill: [2/2]" grep -q '^poisson_segment: \[2/2\] .*c.ply' "$work/err"
+expect "resume after a kill: a.seg untouched" test "$(stat -c %y "$work/stop/a.seg")" = "$before"
+expect "resume after a kill: summary complete, in input order" test \
+  "$(grep '"status": "ok"' "$work/stop/summary.jsonl" | grep -o '"mesh": "[^"]*' | sed 's|.*/||' | tr '\n' ' ')" = "a.ply b.ply c.ply "
+expect "--resume without batch" test "$(status "$tool" --resume "$work/meshes/cube.off")" -eq 2
+expect "--timeout without batch" test "$(status "$tool" --timeout 5 "$work/meshes/cube.off")" -eq 2
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -2,6 +2,7 @@
 
 #include "batch.h"
 
+#include "child_processes.h"
 #include "report.h"
 #include "segment_mesh.h"
 
@@ -11,15 +12,18 @@
 #include <tools/stopwatch.h>
 
 #include <algorithm>
-#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <map>
-#include <mutex>
 #include <new>
+#include <sstream>
 #include <string>
-#include <thread>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace poisson_segment {
@@ -58,10 +62,130 @@ std::string format_seconds(double s)
   return buffer;
 }
 
+// The output files of one mesh in batch mode, as --formats asks.
+Options options_for(const Options& o, const std::string& mesh)
+{
+  namespace fs = std::filesystem;
+  Options one = o;
+  one.mesh = mesh;
+  one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
+  const std::string base = (fs::path(o.output_dir) / tools::mesh_name(mesh)).string();
+  if(o.formats.count("seg")) one.seg_file = base + ".seg";
+  if(o.formats.count("ply")) one.ply_file = base + ".ply";
+  if(o.formats.count("signature")) one.signature_file = base + ".sig";
+  if(o.formats.count("hierarchy")) one.hierarchy_file = base + ".hierarchy.json";
+  return one;
+}
+
+std::vector<std::string> output_files(const Options& one)
+{
+  std::vector<std::string> files;
+  for(const std::string* f : {&one.seg_file, &one.ply_file, &one.signature_file, &one.hierarchy_file})
+    if(!f->empty()) files.push_back(*f);
+  return files;
+}
+
+// A mesh that did not end "ok" has no outputs: neither a stale one from an earlier run nor one
+// that a killed process left half-written.
+void remove_outputs(const Options& one)
+{
+  for(const std::string& f : output_files(one)) {
+    std::remove(f.c_str());
+    std::remove((f + ".tmp~").c_str());
+  }
+}
+
+// --resume: the summary lines of the meshes that an earlier run segmented and whose outputs are
+// all there, by mesh. A line cut short (the run was killed) is not complete.
+std::map<std::string, std::string> finished_meshes(const Options& o, const std::string& summary)
+{
+  namespace fs = std::filesystem;
+  std::map<std::string, std::string> finished;
+  std::ifstream in(summary);
+  for(std::string line; std::getline(in, line);) {
+    std::string mesh, status;
+    if(!tools::is_complete_json_object(line) || !tools::json_string_field(line, "mesh", mesh) ||
+       !tools::json_string_field(line, "status", status) || status != "ok")
+      continue;
+    bool outputs_complete = true;
+    for(const std::string& f : output_files(options_for(o, mesh))) {
+      std::error_code ec;
+      outputs_complete = outputs_complete && fs::is_regular_file(f, ec) && fs::file_size(f, ec) > 0;
+    }
+    if(outputs_complete) finished[mesh] = line;
+  }
+  return finished;
+}
+
+// What a child process sends back: the summary line, the failure (empty if none), the progress text.
+std::string join(const std::string& line, const std::string& failure, const std::string& text)
+{
+  return line + '\0' + failure + '\0' + text;
+}
+
+void split(const std::string& message, std::string& line, std::string& failure, std::string& text)
+{
+  const std::size_t a = message.find('\0'), b = message.find('\0', a + 1);
+  line = message.substr(0, a);
+  failure = message.substr(a + 1, b - a - 1);
+  text = message.substr(b + 1);
+}
+
+// Segments one mesh in a child process: the three parts of its report.
+std::string segment_in_child(const Options& one)
+{
+  std::string failure;
+  try {
+    const Mesh_result r = segment_mesh(one);
+    print_notes(one, r);
+    return join(json_report(one, r).add("status", "ok").str(), "", text_report(one, r));
+  } catch(const std::bad_alloc&) {
+    failure = "out of memory (lower --resolution)";
+  } catch(const std::exception& e) {
+    failure = message_with_flag(e);
+  }
+  return join(tools::Json_object().add("mesh", one.mesh).add("status", "error").add("error", failure).str(), failure, "");
+}
+
+// The summary line and the failure of a mesh whose process did not finish.
+std::pair<std::string, std::string> unfinished_report(const Options& o, const std::string& mesh, const Child_outcome& c)
+{
+  tools::Json_object j;
+  j.add("mesh", mesh);
+  std::string failure;
+  switch(c.end) {
+  case Child_outcome::End::TIMED_OUT: {
+    std::ostringstream limit;
+    limit << o.timeout;
+    failure = "stopped after " + limit.str() + " s (--timeout)";
+    j.add("status", "timeout");
+    break;
+  }
+  case Child_outcome::End::INTERRUPTED:
+    failure = "stopped: the batch was interrupted";
+    j.add("status", "interrupted");
+    break;
+  default:
+    j.add("status", "crashed");
+    if(c.signal != 0) {
+      failure = "crashed: its process was killed by " + signal_name(c.signal) + " (" + strsignal(c.signal) + ")";
+      j.add("signal", signal_name(c.signal));
+    } else if(c.exit_status >= 0) {
+      failure = "crashed: its process exited with status " + std::to_string(c.exit_status) + " before it reported";
+      j.add("exit_status", c.exit_status);
+    } else
+      failure = "crashed: no process could be started for it";
+  }
+  j.add("error", failure).add("seconds", c.seconds).add("peak_memory_mb", c.peak_memory_mb);
+  return {j.str(), failure};
+}
+
 } // namespace
 
-// Batch mode: every mesh an independent job on a pool of --jobs threads, outputs into
-// --output-dir, progress on stderr, a JSON line per mesh; a bad mesh is reported and skipped.
+// Batch mode: every mesh in a child process of its own, --jobs at once, outputs into
+// --output-dir, progress on stderr, a JSON line per mesh; a bad, crashing or slow mesh is
+// reported and skipped. The summary is appended to as meshes end (what --resume reads after a
+// kill) and rewritten in input order at the end.
 int run_batch(const Options& o)
 {
   namespace fs = std::filesystem;
@@ -78,64 +202,69 @@ int run_batch(const Options& o)
     const auto found = stem_of.emplace(stem, m);
     if(!found.second) throw Usage_error("'" + found.first->second + "' and '" + m + "' would both write " + stem + ".*");
   }
+  const std::string summary = o.summary_file.empty() ? (fs::path(o.output_dir) / "summary.jsonl").string() : o.summary_file;
 
   const std::size_t n = meshes.size();
   std::vector<std::string> lines(n), failures(n);
-  std::atomic<std::size_t> next{0};
-  std::mutex progress_mutex;
+  std::vector<std::size_t> to_segment;
+  const std::map<std::string, std::string> earlier = o.resume ? finished_meshes(o, summary) : std::map<std::string, std::string>();
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto found = earlier.find(meshes[i]);
+    if(found != earlier.end()) lines[i] = found->second;
+    else to_segment.push_back(i);
+  }
+  if(o.resume)
+    std::cerr << "poisson_segment: resuming: " << n - to_segment.size() << " of " << n
+              << " meshes already segmented (" << summary << ")\n";
+
+  std::ofstream journal(summary, std::ios::trunc);
+  if(!journal) throw std::runtime_error(summary + ": cannot write here (" + std::strerror(errno) + ")");
+  for(const std::string& line : lines)
+    if(!line.empty()) journal << line << '\n';
+  journal.flush();
+
   std::size_t done = 0, failed = 0;
   const tools::Stopwatch clock;
-  auto worker = [&]() {
-    for(std::size_t i; (i = next++) < n;) {
-      Options one = o;
-      one.mesh = meshes[i];
-      one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
-      const std::string base = (fs::path(o.output_dir) / tools::mesh_name(meshes[i])).string();
-      if(o.formats.count("seg")) one.seg_file = base + ".seg";
-      if(o.formats.count("ply")) one.ply_file = base + ".ply";
-      if(o.formats.count("signature")) one.signature_file = base + ".sig";
-      if(o.formats.count("hierarchy")) one.hierarchy_file = base + ".hierarchy.json";
-      std::string text;
-      try {
-        const Mesh_result r = segment_mesh(one);
-        print_notes(one, r);
-        lines[i] = json_report(one, r).add("status", "ok").str();
-        text = text_report(one, r);
-      } catch(const std::bad_alloc&) {
-        failures[i] = "out of memory (lower --resolution)";
-      } catch(const std::exception& e) {
-        failures[i] = message_with_flag(e);
-      }
-      if(!failures[i].empty())
-        lines[i] = tools::Json_object().add("mesh", meshes[i]).add("status", "error").add("error", failures[i]).str();
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++done;
-      failed += !failures[i].empty();
-      const double elapsed = clock.seconds();
-      std::cerr << "poisson_segment: [" << done << "/" << n << "] "
-                << (failures[i].empty() ? text : meshes[i] + ": FAILED: " + failures[i]) << "; "
-                << format_seconds(elapsed) << " elapsed, about " << format_seconds(elapsed / done * (n - done))
-                << " left\n";
-    }
+  auto finished = [&](std::size_t i, const Child_outcome& c) {
+    const Options one = options_for(o, meshes[i]);
+    std::string text;
+    if(c.end == Child_outcome::End::FINISHED) split(c.message, lines[i], failures[i], text);
+    else std::tie(lines[i], failures[i]) = unfinished_report(o, meshes[i], c);
+    if(!failures[i].empty()) remove_outputs(one);
+    journal << lines[i] << '\n' << std::flush;
+    ++done;
+    failed += !failures[i].empty();
+    const double elapsed = clock.seconds();
+    std::cerr << "poisson_segment: [" << done << "/" << to_segment.size() << "] "
+              << (failures[i].empty() ? text : meshes[i] + ": FAILED: " + failures[i]) << "; "
+              << format_seconds(elapsed) << " elapsed, about "
+              << format_seconds(elapsed / done * (to_segment.size() - done)) << " left\n";
   };
-  std::vector<std::thread> pool;
-  const int threads = static_cast<int>((std::min)(static_cast<std::size_t>(o.jobs), n));
-  for(int t = 1; t < threads; ++t) pool.emplace_back(worker);
-  worker();
-  for(std::thread& t : pool) t.join();
+  const int stopped_by = run_in_child_processes(
+      to_segment, o.jobs, o.timeout, [&](std::size_t i) { return segment_in_child(options_for(o, meshes[i])); },
+      finished);
+  journal.close();
 
-  const std::string summary = o.summary_file.empty() ? (fs::path(o.output_dir) / "summary.jsonl").string() : o.summary_file;
   tools::write_file_atomically(summary, [&](std::ostream& out) {
-    for(const std::string& line : lines) out << line << '\n';
+    for(const std::string& line : lines)
+      if(!line.empty()) out << line << '\n';
   });
   if(o.json)
-    for(const std::string& line : lines) std::cout << line << '\n';
-  std::cerr << "poisson_segment: " << n - failed << " of " << n << " meshes segmented in "
+    for(const std::string& line : lines)
+      if(!line.empty()) std::cout << line << '\n';
+  const std::size_t segmented = n - to_segment.size() + done - failed;
+  if(stopped_by != 0) {
+    std::cerr << "poisson_segment: interrupted by " << signal_name(stopped_by) << ": " << segmented << " of " << n
+              << " meshes segmented; summary in " << summary << "; run again with --resume to go on\n";
+    return 128 + stopped_by;
+  }
+  std::cerr << "poisson_segment: " << segmented << " of " << n << " meshes segmented in "
             << format_seconds(clock.seconds()) << "; summary in " << summary << '\n';
   if(failed > 0) {
     std::cerr << "poisson_segment: " << failed << " failed:\n";
     for(std::size_t i = 0; i < n; ++i)
-      if(!failures[i].empty()) std::cerr << "  " << failures[i] << '\n';
+      if(!failures[i].empty())
+        std::cerr << "  " << (failures[i].rfind(meshes[i], 0) == 0 ? "" : meshes[i] + ": ") << failures[i] << '\n';
   }
   return failed > 0 ? 1 : 0;
 }

@@ -72,14 +72,20 @@ std::string usage_text()
     "  --output-dir DIR      write DIR/<name>.seg (and the --formats asked for) per mesh\n"
     "  --formats LIST        comma-separated from seg, ply, signature (.sig), hierarchy\n"
     "                        (.hierarchy.json) (default seg)\n"
-    "  --jobs N              meshes segmented at once, on N threads (default 1)\n"
+    "  --jobs N              meshes segmented at once (default 1)\n"
+    "  --timeout SECONDS     stop a mesh that takes longer (status \"timeout\", no outputs)\n"
     "  --summary FILE        one JSON object per mesh and line (default DIR/summary.jsonl), with\n"
-    "                        \"status\": \"ok\" or \"error\" and the reason; --json prints them too\n"
-    "  Progress (mesh i of n, time left) goes to stderr; a bad mesh is reported and skipped.\n"
+    "                        \"status\": \"ok\", \"error\", \"crashed\" (and \"signal\"), \"timeout\" or\n"
+    "                        \"interrupted\", and the reason; --json prints them too\n"
+    "  --resume              skip the meshes that the summary says are \"ok\" and whose outputs\n"
+    "                        are all there (after an interrupted or killed batch)\n"
+    "  Each mesh runs in a process of its own: one that crashes or hangs is reported and the\n"
+    "  batch goes on. Progress (mesh i of n, time left) goes to stderr. SIGINT or SIGTERM stops\n"
+    "  the meshes in flight (no partial files), writes the summary and exits 128 + the signal.\n"
     "  --help                print this help\n"
     "\n"
     "exit status: 0 success, 1 unreadable or invalid mesh or output (in batch mode: any mesh\n"
-    "failed), 2 usage error\n";
+    "failed), 2 usage error, 128 + N stopped by signal N (batch mode)\n";
   return text.str();
 }
 
@@ -208,6 +214,10 @@ Options parse(int argc, char** argv)
           throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, hierarchy, got '" + f + "'");
         o.formats.insert(f);
       }
+    } else if(a == "--timeout") {
+      o.timeout = parse_number<double>(a, value(), 0, 1e9);
+    } else if(a == "--resume") {
+      o.resume = true;
     } else if(a == "--jobs") {
       o.jobs = parse_number<int>(a, value(), 1, 1024);
     } else if(!a.empty() && a[0] == '-') {
@@ -224,7 +234,8 @@ Options parse(int argc, char** argv)
       throw Usage_error("--seg, --ply, --signature and --hierarchy name one mesh's outputs; with several meshes use --output-dir and --formats");
     if(o.inputs.empty()) throw Usage_error("--output-dir needs meshes or folders to read");
   } else {
-    if(o.jobs != 1 || !o.summary_file.empty()) throw Usage_error("--jobs and --summary are for several meshes (with --output-dir)");
+    if(o.jobs != 1 || !o.summary_file.empty() || o.timeout > 0 || o.resume)
+      throw Usage_error("--jobs, --summary, --timeout and --resume are for several meshes (with --output-dir)");
     if(!o.inputs.empty()) o.mesh = o.inputs[0];
   }
   return o;

@@ -57,6 +57,8 @@ struct Options
   std::string output_dir, summary_file;
   std::set<std::string> formats = {"seg"};
   int jobs = 1;
+  double timeout = 0; // seconds per mesh, 0: none
+  bool resume = false;
 };
 
 /// Parses the command line; throws `Usage_error`. `--help` prints the usage and exits.

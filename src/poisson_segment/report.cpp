@@ -44,7 +44,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
       .add("zero_signature_faces", sig.zero_signature_faces)
       .add("holes_closed", sig.holes_closed)
       .add("border_edges", sig.border_edges)
-      .add("estimated_memory_bytes", static_cast<long long>(sig.estimated_bytes));
+      .add("estimated_memory_bytes", static_cast<long long>(sig.estimated_bytes))
+      .add("peak_memory_mb", r.peak_memory_mb);
   tools::Json_object repairs;
   repairs.add("merged_points", r.repairs.merged_points)
       .add("polygons_triangulated", r.repairs.polygons_split)

@@ -18,6 +18,8 @@
 #include <utility>
 #include <vector>
 
+#include <sys/resource.h>
+
 namespace poisson_segment {
 
 Mesh_result segment_mesh(const Options& o)
@@ -106,6 +108,8 @@ Mesh_result segment_mesh(const Options& o)
   result.triangles = in.mesh.number_of_faces();
   result.vertices = in.points.size();
   result.repairs = in.repairs;
+  rusage usage{};
+  if(getrusage(RUSAGE_SELF, &usage) == 0) result.peak_memory_mb = usage.ru_maxrss / 1024.0; // kilobytes on Linux
   return result;
 }
 

@@ -26,6 +26,7 @@ struct Mesh_result
   std::vector<CGAL_ext::Segmented_part> hierarchy; ///< one per label (empty with --method sdf)
   double max_signature = 0;
   std::size_t self_intersections = 0; ///< with --check
+  double peak_memory_mb = 0; ///< the process's peak resident memory at the end
   double seconds_read = 0, seconds_write = 0, seconds_total = 0;
   double seconds_sdf_values = 0, seconds_sdf_segmentation = 0; ///< with --method sdf
 };

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace tools {
@@ -21,6 +22,50 @@ std::string json_string(const std::string& s)
       r += c;
   }
   return r + "\"";
+}
+
+bool json_string_field(const std::string& line, const std::string& key, std::string& value)
+{
+  // Inside a string every quote is escaped, so `"key": "` is found only where a field begins.
+  const std::string opening = json_string(key) + ": \"";
+  const std::size_t at = line.find(opening);
+  if(at == std::string::npos) return false;
+  value.clear();
+  for(std::size_t i = at + opening.size(); i < line.size(); ++i) {
+    const char c = line[i];
+    if(c == '"') return true;
+    if(c != '\\') {
+      value += c;
+      continue;
+    }
+    if(++i == line.size()) return false;
+    if(line[i] == 'u') { // \u00XX, a control character
+      if(i + 4 >= line.size()) return false;
+      value += static_cast<char>(std::strtol(line.substr(i + 1, 4).c_str(), nullptr, 16));
+      i += 4;
+    } else
+      value += line[i] == 'n' ? '\n' : line[i] == 't' ? '\t' : line[i];
+  }
+  return false;
+}
+
+bool is_complete_json_object(const std::string& line)
+{
+  int depth = 0;
+  bool in_string = false;
+  for(std::size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if(in_string) {
+      if(c == '\\') ++i;
+      else if(c == '"') in_string = false;
+    } else if(c == '"')
+      in_string = true;
+    else if(c == '{' || c == '[')
+      ++depth;
+    else if((c == '}' || c == ']') && --depth == 0)
+      return c == '}' && i + 1 == line.size() && line[0] == '{';
+  }
+  return false;
 }
 
 Json_object& Json_object::add_raw(const std::string& key, const std::string& value)

@@ -14,6 +14,14 @@ namespace tools {
 /// `s` as a JSON string literal, quoted and escaped.
 std::string json_string(const std::string& s);
 
+/// The string value of the first field named `key` in a line this writer wrote, unescaped; false
+/// if there is none (reads back a --summary line for --resume).
+bool json_string_field(const std::string& line, const std::string& key, std::string& value);
+
+/// Whether `line` is one whole object as this writer writes it: from '{' to its matching '}',
+/// every string closed (a line cut short by a crash is not).
+bool is_complete_json_object(const std::string& line);
+
 /// A JSON object built field by field, in order.
 class Json_object
 {
