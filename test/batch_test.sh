@@ -90,8 +90,10 @@ gzip -c "$work/meshes/tetra.off" >"$work/gz/tetra.off.gz"
 expect "gzip folder exits 0" test "$(status "$tool" --output-dir "$work/gzout" "$work/gz")" -eq 0
 expect "gzip: tetra.seg, the plain file's labels" cmp -s "$work/gzout/tetra.seg" "$work/batch/tetra.seg"
 
-# Isolation: a mesh whose process dies (here killed by the test with SIGSEGV, as by a crash, and
-# SIGKILL, as by the out-of-memory killer) is reported with its signal; the batch goes on.
+# Isolation: a mesh whose process dies (here killed by the test with SIGABRT, as by a failed
+# assertion, and SIGKILL, as by the out-of-memory killer) is reported with its signal; the batch
+# goes on. (Not SIGSEGV: AddressSanitizer would catch it and exit otherwise.)
+ulimit -c 0
 mkdir -p "$work/slow"
 for m in a b c; do cp "$work/meshes/torso5.ply" "$work/slow/$m.ply"; done
 child_of() { # child_of PARENT [EXCEPT]: waits for a child process of PARENT other than EXCEPT
@@ -105,16 +107,16 @@ child_of() { # child_of PARENT [EXCEPT]: waits for a child process of PARENT oth
 "$tool" --output-dir "$work/iso" --formats seg,ply --resolution 300 "$work/slow" 2>"$work/iso.err" &
 parent=$!
 first=$(child_of "$parent")
-kill -SEGV "$first"
+kill -ABRT "$first"
 kill -KILL "$(child_of "$parent" "$first")"
 wait "$parent"
 expect "isolation: exit 1" test $? -eq 1
-expect "isolation: SIGSEGV reported" grep -q '"mesh": ".*a.ply", "status": "crashed", "signal": "SIGSEGV"' "$work/iso/summary.jsonl"
+expect "isolation: SIGABRT reported" grep -q '"mesh": ".*a.ply", "status": "crashed", "signal": "SIGABRT"' "$work/iso/summary.jsonl"
 expect "isolation: SIGKILL reported" grep -q '"mesh": ".*b.ply", "status": "crashed", "signal": "SIGKILL"' "$work/iso/summary.jsonl"
 expect "isolation: the next mesh segmented" grep -q '"mesh": ".*c.ply".*"status": "ok"' "$work/iso/summary.jsonl"
 expect "isolation: c.seg and c.ply written" test -s "$work/iso/c.seg" -a -s "$work/iso/c.ply"
 expect "isolation: no outputs of the killed meshes" test -z "$(ls "$work/iso" | grep -v '^c\.\|summary')"
-expect "isolation: the reason on stderr" grep -q "a.ply: crashed: its process was killed by SIGSEGV" "$work/iso.err"
+expect "isolation: the reason on stderr" grep -q "a.ply: crashed: its process was killed by SIGABRT (Aborted)" "$work/iso.err"
 
 # --timeout: the slow mesh is stopped, has no outputs, and the batch goes on.
 expect "timeout: exit 1" test "$(status "$tool" --output-dir "$work/late" --timeout 0.05 "$work/slow/a.ply" "$work/meshes/tetra.off")" -eq 1
