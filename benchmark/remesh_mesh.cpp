@@ -5,9 +5,9 @@
 //
 //   remesh_mesh IN.off OUT.off MAP.txt [EDGE_FACTOR]   (target edge length = factor x mean, 1.3)
 
+#include <CGAL_ext/Poisson_segmentation/internal/aabb_tree.h>
+
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Surface_mesh.h>
@@ -42,7 +42,7 @@ int main(int argc, char** argv)
   remeshed.collect_garbage();
 
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<Kernel, Primitive>>;
+  using Tree = CGAL::AABB_tree<CGAL_ext::internal::AABB_traits<Kernel, Primitive>>;
   const Tree tree(faces(original).first, faces(original).second, original);
   std::ofstream map(argv[3]);
   for(auto f : remeshed.faces()) {

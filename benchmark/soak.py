@@ -43,7 +43,8 @@ def main():
     os.makedirs(a.out, exist_ok=True)
     env = dict(os.environ)
     env.setdefault("ASAN_OPTIONS", "detect_leaks=1:abort_on_error=1")
-    env.setdefault("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1")
+    suppressions = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "test", "ubsan_suppressions.txt")
+    env.setdefault("UBSAN_OPTIONS", "print_stacktrace=1:halt_on_error=1:suppressions=" + suppressions)
     summary = os.path.join(a.out, "summary.jsonl")
     command = [a.tool, "--output-dir", a.out, "--jobs", str(a.jobs), *shlex.split(a.tool_args), *a.inputs]
     start = time.time()

@@ -18,6 +18,11 @@ add_test(NAME poisson_segment_bad_input
 add_test(NAME install_and_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 6 parts")
 add_test(NAME poisson_segment_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:poisson_segment>)
+# MeshLab reads the PLY's face colours and quality (skipped without meshlabserver).
+add_test(NAME meshlab_reads_the_ply
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/meshlab_test.sh $<TARGET_FILE:poisson_segment>
+                 "$<$<BOOL:${CGAL_EXT_SAMPLE_MESH_DIR}>:${CGAL_EXT_SAMPLE_MESH_DIR}/elephant.off>")
+set_tests_properties(meshlab_reads_the_ply PROPERTIES SKIP_RETURN_CODE 77)
 if(TARGET doc)
   add_test(NAME manual_builds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/manual_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(manual_builds PROPERTIES PASS_REGULAR_EXPRESSION "every named parameter documented")

@@ -61,7 +61,7 @@ expect "two inputs of one name" test "$(status "$tool" --output-dir "$work/x" "$
 expect "--seg with several meshes" test "$(status "$tool" --seg a.seg "$work/meshes/cube.off" "$work/meshes/tetra.off")" -eq 2
 expect "several meshes without --output-dir" test "$(status "$tool" "$work/meshes/cube.off" "$work/meshes/tetra.off")" -eq 2
 expect "--jobs without batch" test "$(status "$tool" --jobs 2 "$work/meshes/cube.off")" -eq 2
-expect "bad --formats" test "$(status "$tool" --output-dir "$work/x" --formats seg,obj "$work/meshes")" -eq 2
+expect "bad --formats" test "$(status "$tool" --output-dir "$work/x" --formats seg,stl "$work/meshes")" -eq 2
 expect "a folder without meshes" test "$(status "$tool" --output-dir "$work/x" "$work/batch/..")" -eq 2
 
 # --verbose: each stage with its numbers.

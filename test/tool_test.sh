@@ -127,6 +127,39 @@ for p in h["parts"]:
     assert p["parent"] < p["label"]
 assert sum(len(p["faces"]) for p in h["parts"]) == len(seg)' "$work/e.json" "$work/e3.seg"
   fi
+  # Outputs that carry the parts: PLY face properties, OBJ groups, a mesh per part.
+  check "elephant ply, obj, parts" 0 "$tool" --seg "$work/e4.seg" --signature "$work/e4.sig" --ply "$work/e4.ply" \
+    --obj "$work/e4.obj" --parts-dir "$work/e4.parts" "$meshes/elephant.off"
+  expect "ply: part and quality face properties" grep -q -z 'property uchar blue.property int part.property float quality.end_header' "$work/e4.ply"
+  if command -v python3 >/dev/null; then
+    expect "ply part = .seg, quality = .sig; obj group = .seg; the parts' faces" python3 -c '
+import sys, os
+ply, obj, seg, sig, parts = sys.argv[1:]
+seg = [int(l) for l in open(seg)]; sig = [float(l) for l in open(sig)]
+lines = open(ply).read().split("\n")
+end = lines.index("end_header"); nv = int(lines[2].split()[2])
+faces = [l.split() for l in lines[end + 1 + nv:end + 1 + nv + len(seg)]]
+assert [int(f[-2]) for f in faces] == seg
+assert all(abs(float(f[-1]) - w) <= 1e-6 * max(1, abs(w)) for f, w in zip(faces, sig))
+group, groups = None, []
+for l in open(obj):
+    if l.startswith("g part_"): group = int(l[7:])
+    elif l.startswith("f "): groups.append(group)
+assert groups == seg
+files = os.listdir(parts)
+assert sorted(files) == sorted("part_%d.off" % l for l in set(seg))
+for l in set(seg):
+    head = open(os.path.join(parts, "part_%d.off" % l)).read().split("\n")[1].split()
+    assert int(head[1]) == seg.count(l)' "$work/e4.ply" "$work/e4.obj" "$work/e4.seg" "$work/e4.sig" "$work/e4.parts"
+  fi
+  check "the tool reads its own PLY and OBJ" 0 "$tool" --seg "$work/e5.seg" "$work/e4.ply"
+  expect "PLY: the same labels" cmp -s "$work/e4.seg" "$work/e5.seg"
+  check "the tool reads its OBJ" 0 "$tool" --seg "$work/e6.seg" "$work/e4.obj"
+  expect "OBJ: the same labels" cmp -s "$work/e4.seg" "$work/e6.seg"
+  check "a part is a mesh" 0 "$tool" "$work/e4.parts/part_0.off"
+  touch "$work/e4.parts/part_999.off" "$work/e4.parts/notes.txt"
+  check "parts again" 0 "$tool" --depth 1 --parts-dir "$work/e4.parts" "$meshes/elephant.off"
+  expect "a stale part is removed, other files kept" test ! -e "$work/e4.parts/part_999.off" -a -e "$work/e4.parts/notes.txt"
   check "elephant depth 1" 0 "$tool" --depth 1 --hierarchy "$work/e1.json" "$meshes/elephant.off"
   expect "one level" grep -q '^{"levels": 1, ' "$work/e1.json"
   expect "no part of level 2" sh -c "! grep -q '\"level\": 2' '$work/e1.json'"
@@ -134,6 +167,9 @@ fi
 check "depth 0" 2 "$tool" --depth 0
 check "part exit threshold out of range" 2 "$tool" --part-exit-threshold 2
 check "hierarchy in batch mode" 2 "$tool" --hierarchy "$work/h.json" --output-dir "$work/batch" "$work/cube.off"
+check "--obj in batch mode" 2 "$tool" --obj "$work/h.obj" --output-dir "$work/batch" "$work/cube.off"
+check "batch obj and parts" 0 "$tool" --formats seg,obj,parts --output-dir "$work/batch" "$work/cube.off"
+expect "batch: cube.obj and cube.parts/part_0.off" test -s "$work/batch/cube.obj" -a -s "$work/batch/cube.parts/part_0.off"
 # psb_evaluate: the metrics tool's contract.
 evaluate=$(dirname "$tool")/psb_evaluate
 if [ -x "$evaluate" ]; then

@@ -74,13 +74,15 @@ Options options_for(const Options& o, const std::string& mesh)
   if(o.formats.count("ply")) one.ply_file = base + ".ply";
   if(o.formats.count("signature")) one.signature_file = base + ".sig";
   if(o.formats.count("hierarchy")) one.hierarchy_file = base + ".hierarchy.json";
+  if(o.formats.count("obj")) one.obj_file = base + ".obj";
+  if(o.formats.count("parts")) one.parts_dir = base + ".parts";
   return one;
 }
 
 std::vector<std::string> output_files(const Options& one)
 {
   std::vector<std::string> files;
-  for(const std::string* f : {&one.seg_file, &one.ply_file, &one.signature_file, &one.hierarchy_file})
+  for(const std::string* f : {&one.seg_file, &one.ply_file, &one.signature_file, &one.hierarchy_file, &one.obj_file})
     if(!f->empty()) files.push_back(*f);
   return files;
 }
@@ -93,6 +95,8 @@ void remove_outputs(const Options& one)
     std::remove(f.c_str());
     std::remove((f + ".tmp~").c_str());
   }
+  std::error_code ec;
+  if(!one.parts_dir.empty()) std::filesystem::remove_all(one.parts_dir, ec); // the tool's own folder
 }
 
 // --resume: the summary lines of the meshes that an earlier run segmented and whose outputs are
@@ -107,9 +111,10 @@ std::map<std::string, std::string> finished_meshes(const Options& o, const std::
     if(!tools::is_complete_json_object(line) || !tools::json_string_field(line, "mesh", mesh) ||
        !tools::json_string_field(line, "status", status) || status != "ok")
       continue;
-    bool outputs_complete = true;
-    for(const std::string& f : output_files(options_for(o, mesh))) {
-      std::error_code ec;
+    const Options one = options_for(o, mesh);
+    std::error_code ec;
+    bool outputs_complete = one.parts_dir.empty() || fs::is_directory(one.parts_dir, ec);
+    for(const std::string& f : output_files(one)) {
       outputs_complete = outputs_complete && fs::is_regular_file(f, ec) && fs::file_size(f, ec) > 0;
     }
     if(outputs_complete) finished[mesh] = line;

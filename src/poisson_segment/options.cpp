@@ -56,7 +56,11 @@ std::string usage_text()
     "                        the maximum of U interpolated around the vertex, which moves smoothly\n"
     "                        with it; the paper's strategy always uses the paper's)\n"
     "  --signature FILE      write one signature value per line, in the input's face order\n"
-    "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only)\n"
+    "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only),\n"
+    "                        the label as the int face property part and the signature as the float\n"
+    "                        face property quality (MeshLab's face quality)\n"
+    "  --obj FILE            write the mesh as OBJ with a group per part (g part_L), faces in input order\n"
+    "  --parts-dir DIR       write each part as its own mesh, DIR/part_L.off\n"
     "  --signature-only      compute the signature only, no segmentation\n"
     "\n"
     "input:\n"
@@ -71,7 +75,7 @@ std::string usage_text()
     "  poisson_segment [options] --output-dir DIR MESH|FOLDER...\n"
     "  --output-dir DIR      write DIR/<name>.seg (and the --formats asked for) per mesh\n"
     "  --formats LIST        comma-separated from seg, ply, signature (.sig), hierarchy\n"
-    "                        (.hierarchy.json) (default seg)\n"
+    "                        (.hierarchy.json), obj, parts (<name>.parts/part_L.off) (default seg)\n"
     "  --jobs N              meshes segmented at once (default 1)\n"
     "  --timeout SECONDS     stop a mesh that takes longer (status \"timeout\", no outputs)\n"
     "  --summary FILE        one JSON object per mesh and line (default DIR/summary.jsonl), with\n"
@@ -182,6 +186,10 @@ Options parse(int argc, char** argv)
       o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
     } else if(a == "--core-region-slack") {
       o.core_region_slack = parse_number<double>(a, value(), -1e-300, 10 + 1e-12);
+    } else if(a == "--obj") {
+      o.obj_file = value();
+    } else if(a == "--parts-dir") {
+      o.parts_dir = value();
     } else if(a == "--hierarchy") {
       o.hierarchy_file = value();
     } else if(a == "--min-part-size") {
@@ -210,8 +218,8 @@ Options parse(int argc, char** argv)
       o.formats.clear();
       std::stringstream list(value());
       for(std::string f; std::getline(list, f, ',');) {
-        if(f != "seg" && f != "ply" && f != "signature" && f != "hierarchy")
-          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, hierarchy, got '" + f + "'");
+        if(f != "seg" && f != "ply" && f != "signature" && f != "hierarchy" && f != "obj" && f != "parts")
+          throw Usage_error("--formats takes a comma-separated list of seg, ply, signature, hierarchy, obj, parts, got '" + f + "'");
         o.formats.insert(f);
       }
     } else if(a == "--timeout") {
@@ -230,8 +238,9 @@ Options parse(int argc, char** argv)
   o.batch = o.inputs.size() > 1 || !o.output_dir.empty();
   if(o.batch) {
     if(o.output_dir.empty()) throw Usage_error("several meshes or a folder need --output-dir");
-    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty() || !o.hierarchy_file.empty())
-      throw Usage_error("--seg, --ply, --signature and --hierarchy name one mesh's outputs; with several meshes use --output-dir and --formats");
+    if(!o.seg_file.empty() || !o.ply_file.empty() || !o.signature_file.empty() || !o.hierarchy_file.empty() ||
+       !o.obj_file.empty() || !o.parts_dir.empty())
+      throw Usage_error("--seg, --ply, --signature, --hierarchy, --obj and --parts-dir name one mesh's outputs; with several meshes use --output-dir and --formats");
     if(o.inputs.empty()) throw Usage_error("--output-dir needs meshes or folders to read");
   } else {
     if(o.jobs != 1 || !o.summary_file.empty() || o.timeout > 0 || o.resume)

@@ -44,6 +44,8 @@ struct Options
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   std::string hierarchy_file;
+  std::string obj_file;  // a group per part
+  std::string parts_dir; // each part as its own mesh
   double min_part_size = CGAL_ext::defaults::min_part_size;
   double band = CGAL_ext::defaults::refinement_band;
   bool refine = CGAL_ext::defaults::refine_boundaries;

@@ -38,7 +38,8 @@ Mesh_result segment_mesh(const Options& o)
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
   std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
-  if(o.signature_only || !o.signature_file.empty() || o.method != "sdf") try {
+  const bool with_signature = o.signature_only || !o.signature_file.empty() || o.method != "sdf";
+  if(with_signature) try {
     auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
     if(o.signature_only || o.method == "sdf") {
       CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_np | P::statistics(&stats.signature));
@@ -94,7 +95,12 @@ Mesh_result segment_mesh(const Options& o)
     for(std::size_t f = 0; f < signature.size(); ++f)
       colour[f] = o.signature_only ? tools::heat_colour(result.max_signature > 0 ? signature[f] / result.max_signature : 0)
                                    : tools::label_colour(label[f]);
-    tools::write_coloured_ply(files, o.ply_file, in, colour);
+    tools::stage_ply(files, o.ply_file, in, colour, o.signature_only ? nullptr : &label,
+                     with_signature ? &signature : nullptr);
+  }
+  if(!o.obj_file.empty() && !o.signature_only) tools::stage_obj_with_groups(files, o.obj_file, in, label);
+  if(!o.parts_dir.empty() && !o.signature_only) {
+    tools::stage_parts(files, o.parts_dir, in, label);
   }
   files.commit();
   result.seconds_write = write_clock.seconds();

@@ -39,6 +39,8 @@ void Output_files::commit()
       throw std::runtime_error(m_staged[i].first + ": cannot write here (" + reason + ")");
     }
   m_staged.clear();
+  for(const std::string& f : m_stale) std::remove(f.c_str());
+  m_stale.clear();
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write)

@@ -28,11 +28,15 @@ public:
   /// std::runtime_error with the reason when it cannot.
   void stage(const std::string& path, const std::function<void(std::ostream&)>& write);
 
-  /// Renames every staged file to its path.
+  /// `path` is removed by `commit()` (a stale file that the new outputs replace).
+  void remove_on_commit(const std::string& path) { m_stale.push_back(path); }
+
+  /// Renames every staged file to its path, then removes the stale ones.
   void commit();
 
 private:
   std::vector<std::pair<std::string, std::string>> m_staged; // path, temporary name
+  std::vector<std::string> m_stale;
 };
 
 /// Writes one file through `write` atomically (see `Output_files`).

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Per-face files of the tools, in the input's face order: the benchmark's .seg (one label per
-// line), the signature (.sig, one value per line) and a PLY coloured per face.
+// line), the signature (.sig, one value per line), the hierarchy (JSON), the mesh with its parts
+// (PLY with colours and face properties, OBJ with groups) and each part as its own mesh.
 
 #ifndef CGAL_EXT_TOOLS_PER_FACE_FILES_H
 #define CGAL_EXT_TOOLS_PER_FACE_FILES_H
@@ -34,9 +35,22 @@ void stage_signature(Output_files& files, const std::string& path, const std::ve
 void stage_hierarchy(Output_files& files, const std::string& path, const std::vector<CGAL_ext::Segmented_part>& parts,
                      const std::vector<std::size_t>& labels);
 
-/// An ASCII PLY of the input polygons with one colour per face, staged in `files`.
-void write_coloured_ply(Output_files& files, const std::string& path, const Input_mesh& in,
-                               const std::vector<std::array<unsigned char, 3>>& colour);
+/// An ASCII PLY of the input polygons with one colour per face, staged in `files`; with
+/// `parts`, an int face property `part` (the label), with `quality`, a float face property
+/// `quality` (the signature: MeshLab reads it as the face quality). Null pointers leave them out.
+void stage_ply(Output_files& files, const std::string& path, const Input_mesh& in,
+               const std::vector<std::array<unsigned char, 3>>& colour, const std::vector<std::size_t>* parts,
+               const std::vector<double>* quality);
+
+/// A Wavefront OBJ of the input polygons, faces in the input's order, with a group `part_L`
+/// starting wherever the label changes to L (`g part_L`), staged in `files`.
+void stage_obj_with_groups(Output_files& files, const std::string& path, const Input_mesh& in,
+                           const std::vector<std::size_t>& labels);
+
+/// Each part as a mesh of its own, `folder/part_L.off` for every label L of `labels` (its input
+/// faces in their order, its vertices only), staged in `files`; `folder` is created.
+void stage_parts(Output_files& files, const std::string& folder, const Input_mesh& in,
+                 const std::vector<std::size_t>& labels);
 
 } // namespace tools
 

@@ -5,12 +5,10 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_VOXELIZERS_H
 
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
+#include <CGAL_ext/Poisson_segmentation/internal/aabb_tree.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -141,8 +139,8 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
 {
   using K = Voxelizer_kernel;
   using Triangle_list = std::vector<K::Triangle_3>;
-  using Primitive = CGAL::AABB_triangle_primitive<K, Triangle_list::const_iterator>;
-  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  using Primitive = AABB_triangle_primitive<K, Triangle_list::const_iterator>;
+  using Tree = CGAL::AABB_tree<AABB_traits<K, Primitive>>;
 
   const int axis = 0;
   Triangle_list tree_triangles;
