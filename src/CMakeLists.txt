@@ -1,4 +1,5 @@
 add_subdirectory(tools)
+add_subdirectory(python)
 
 find_package(Threads REQUIRED)
 add_executable(poisson_segment poisson_segment/main.cpp poisson_segment/options.cpp poisson_segment/segment_mesh.cpp

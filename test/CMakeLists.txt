@@ -27,3 +27,18 @@ if(TARGET doc)
   add_test(NAME manual_builds COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/manual_test.sh ${CMAKE_BINARY_DIR} ${PROJECT_SOURCE_DIR})
   set_tests_properties(manual_builds PROPERTIES PASS_REGULAR_EXPRESSION "every named parameter documented")
 endif()
+
+# The Python module: pytest against the tool on the same meshes, and the example script.
+if(TARGET poisson_segmentation_python)
+  set(python_environment "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "CGAL_EXT_TOOL=$<TARGET_FILE:poisson_segment>"
+                         "CGAL_EXT_SAMPLE_MESH_DIR=${CGAL_EXT_SAMPLE_MESH_DIR}")
+  add_test(NAME python_module COMMAND ${CGAL_EXT_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_environment}")
+  if(CGAL_EXT_SAMPLE_MESH_DIR)
+    add_test(NAME python_example COMMAND ${CGAL_EXT_PYTHON_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python/segment_mesh.py
+                                         ${CGAL_EXT_SAMPLE_MESH_DIR}/elephant.off)
+    set_tests_properties(python_example PROPERTIES ENVIRONMENT "${python_environment}"
+                         PASS_REGULAR_EXPRESSION "elephant.off: 5558 faces, [0-9]+ parts")
+  endif()
+endif()

@@ -39,7 +39,10 @@ Mesh_result segment_mesh(const Options& o)
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
   std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
   const bool with_signature = o.signature_only || !o.signature_file.empty() || o.method != "sdf";
-  if(with_signature) try {
+  // A flat shape encloses nothing: the grid could still put voxel centres on its plane.
+  const std::string flat = tools::flat_shape(in);
+  if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
+  if(with_signature) {
     auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
     if(o.signature_only || o.method == "sdf") {
       CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_np | P::statistics(&stats.signature));
@@ -59,11 +62,6 @@ Mesh_result segment_mesh(const Options& o)
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
-  } catch(const CGAL_ext::Invalid_input_error& e) {
-    // The library says there is no inside voxel; the tool can say why when the shape is flat.
-    const std::string flat = e.parameter() == "voxel_resolution" ? tools::flat_shape(in) : std::string();
-    if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
-    throw;
   }
   if(o.method == "sdf" && !o.signature_only) {
     tools::Sdf_segmentation sdf = tools::sdf_segmentation(in.mesh);

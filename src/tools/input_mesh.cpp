@@ -240,8 +240,10 @@ std::string flat_shape(const Input_mesh& in)
   const Eigen::Vector3d spread = solver.eigenvalues().cwiseMax(0.0).cwiseSqrt(); // ascending
   const std::string points = std::to_string(n) + " points";
   if(!(spread[2] > 0)) return "all " + points + " coincide: there is no surface";
-  if(spread[1] <= 1e-9 * spread[2]) return "all " + points + " lie on one line: there is no surface";
-  if(spread[0] <= 1e-9 * spread[2]) return "a flat surface: all " + points + " lie in one plane, so it encloses no volume";
+  // Eigenvalues carry a rounding error of about 1e-16 of the largest, so their square roots
+  // one of about 1e-8: below 1e-6 of the extent, the points are on a line or in a plane.
+  if(spread[1] <= 1e-6 * spread[2]) return "all " + points + " lie on one line: there is no surface";
+  if(spread[0] <= 1e-6 * spread[2]) return "a flat surface: all " + points + " lie in one plane, so it encloses no volume";
   return "";
 }
 

@@ -1,0 +1,27 @@
+# The Python module poisson_segmentation (pybind11): on by default when pybind11 is found.
+find_package(pybind11 2.6 CONFIG QUIET)
+option(CGAL_EXT_BUILD_PYTHON "Build the Python module poisson_segmentation (needs pybind11)" ${pybind11_FOUND})
+if(NOT CGAL_EXT_BUILD_PYTHON)
+  return()
+endif()
+if(NOT pybind11_FOUND)
+  message(FATAL_ERROR "CGAL_EXT_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+endif()
+# Where `python3` looks for modules under the prefix: Debian's own path for /usr (the .deb),
+# the interpreter's versioned site-packages elsewhere (then add it to PYTHONPATH).
+if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+  set(default_python_dir "lib/python3/dist-packages")
+else()
+  set(default_python_dir "lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/site-packages")
+endif()
+set(CGAL_EXT_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING "Install folder of the Python module, under the prefix")
+
+set_target_properties(CGAL_ext_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# NO_EXTRAS: no link-time optimization (a minute of serial linking for nothing measurable)
+pybind11_add_module(poisson_segmentation_python MODULE NO_EXTRAS poisson_segmentation_module.cpp)
+set_target_properties(poisson_segmentation_python PROPERTIES OUTPUT_NAME poisson_segmentation
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+target_link_libraries(poisson_segmentation_python PRIVATE CGAL_ext_tools)
+target_compile_definitions(poisson_segmentation_python PRIVATE CGAL_EXT_VERSION_STRING="${PROJECT_VERSION}")
+install(TARGETS poisson_segmentation_python LIBRARY DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR} COMPONENT python)
+set(CGAL_EXT_PYTHON_EXECUTABLE "${PYTHON_EXECUTABLE}" CACHE INTERNAL "the interpreter the module is built for")

@@ -1,0 +1,385 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The Python module `poisson_segmentation`: NumPy arrays in, NumPy arrays out, the library's
+// named parameters as keyword arguments. The arrays go through the tool's own input pipeline
+// (checks, repairs, triangulation, the way back to the input faces), so labels equal the
+// tool's on the same mesh.
+
+#include <tools/input_mesh.h>
+#include <tools/mesh_readers.h>
+
+#include <CGAL_ext/poisson_segmentation.h>
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace py = pybind11;
+
+namespace {
+
+// The library's parameters as Python passes them; unset optionals take the library's defaults
+// (for some of them, the strategy's).
+struct Parameters
+{
+  int voxel_resolution = CGAL_ext::defaults::voxel_resolution;
+  std::string voxelizer = "aabb";
+  std::string poisson_solver = "multigrid";
+  double solver_tolerance = CGAL_ext::defaults::solver_tolerance;
+  int signature_ring = CGAL_ext::defaults::signature_ring;
+  std::optional<bool> principal_frame, interpolated_signature;
+  bool close_holes = CGAL_ext::defaults::close_holes;
+  std::optional<double> memory_limit;
+  std::string segmentation_method = "recursive_poisson";
+  std::string decomposition_strategy = "all_branches";
+  std::optional<double> exit_threshold;
+  std::optional<int> max_depth;
+  double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
+  double core_region_slack = CGAL_ext::defaults::core_region_slack;
+  double min_part_size = CGAL_ext::defaults::min_part_size;
+  bool refine_boundaries = CGAL_ext::defaults::refine_boundaries;
+  double refinement_band = CGAL_ext::defaults::refinement_band;
+  bool verbose = false;
+};
+
+template <typename Value>
+Value choice(const std::string& parameter, const std::string& name, const std::vector<std::pair<std::string, Value>>& choices)
+{
+  std::string names;
+  for(std::size_t i = 0; i < choices.size(); ++i) {
+    if(choices[i].first == name) return choices[i].second;
+    names += (i == 0 ? "'" : "', '") + choices[i].first;
+  }
+  throw py::value_error(parameter + " takes " + names + "', got '" + name + "'");
+}
+
+CGAL_ext::Decomposition_strategy strategy(const Parameters& p)
+{
+  return choice<CGAL_ext::Decomposition_strategy>("decomposition_strategy", p.decomposition_strategy,
+                                                  {{"all_branches", CGAL_ext::Decomposition_strategy::ALL_BRANCHES},
+                                                   {"paper", CGAL_ext::Decomposition_strategy::PAPER}});
+}
+
+// The named parameters of the signature, shared by both calls.
+auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_statistics* statistics)
+{
+  namespace P = CGAL_ext::parameters;
+  namespace D = CGAL_ext::defaults;
+  const CGAL_ext::Decomposition_strategy s = strategy(p);
+  return P::voxel_resolution(p.voxel_resolution) |
+         P::voxelizer(choice<CGAL_ext::Voxelizer>("voxelizer", p.voxelizer,
+                                                  {{"aabb", CGAL_ext::Voxelizer::AABB_RAY_PARITY},
+                                                   {"zbuffer", CGAL_ext::Voxelizer::Z_BUFFER},
+                                                   {"side_of_mesh", CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH}})) |
+         P::poisson_solver(choice<CGAL_ext::Poisson_solver>("poisson_solver", p.poisson_solver,
+                                                            {{"multigrid", CGAL_ext::Poisson_solver::MULTIGRID},
+                                                             {"cg", CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT},
+                                                             {"cholesky", CGAL_ext::Poisson_solver::CHOLESKY}})) |
+         P::solver_tolerance(p.solver_tolerance) | P::signature_ring(p.signature_ring) |
+         P::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
+         P::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
+         P::close_holes(p.close_holes) | P::memory_limit(p.memory_limit.value_or(D::memory_limit())) |
+         P::verbose(p.verbose) | P::statistics(statistics);
+}
+
+// Vertices (n, 3) of any real type and faces (m, 3) of any integer type, or a sequence of
+// index sequences (polygons), as the tool's input mesh.
+tools::Input_mesh input_mesh(const py::handle& vertices, const py::handle& faces)
+{
+  tools::Input_mesh in;
+  py::array_t<double, py::array::c_style | py::array::forcecast> v;
+  try {
+    v = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(vertices);
+  } catch(const py::error_already_set&) {
+  }
+  if(!v || v.ndim() != 2 || v.shape(1) != 3)
+    throw py::value_error("vertices must be an array of shape (n, 3) of numbers");
+  in.points.reserve(static_cast<std::size_t>(v.shape(0)));
+  const auto vv = v.unchecked<2>();
+  for(py::ssize_t i = 0; i < v.shape(0); ++i) in.points.emplace_back(vv(i, 0), vv(i, 1), vv(i, 2));
+
+  const bool is_array = py::isinstance<py::array>(faces);
+  if(is_array && py::reinterpret_borrow<py::array>(faces).ndim() == 2) {
+    const auto faces_array = py::reinterpret_borrow<py::array>(faces);
+    const char kind = faces_array.dtype().kind();
+    if(kind != 'i' && kind != 'u') throw py::value_error("faces must be integers, got dtype " + std::string(py::str(faces_array.dtype())));
+    const auto f = py::array_t<std::int64_t, py::array::c_style | py::array::forcecast>::ensure(faces_array);
+    const auto ff = f.unchecked<2>();
+    for(py::ssize_t i = 0; i < f.shape(0); ++i) {
+      std::vector<std::size_t> polygon;
+      for(py::ssize_t k = 0; k < f.shape(1); ++k) {
+        if(ff(i, k) < 0) throw py::value_error("face " + std::to_string(i) + " has a negative vertex index");
+        polygon.push_back(static_cast<std::size_t>(ff(i, k)));
+      }
+      in.polygons.push_back(std::move(polygon));
+    }
+  } else if(py::isinstance<py::sequence>(faces) && !py::isinstance<py::str>(faces) && !is_array) {
+    for(const py::handle polygon : py::reinterpret_borrow<py::sequence>(faces)) {
+      std::vector<std::size_t> indices;
+      try {
+        for(const long long index : polygon.cast<std::vector<long long>>()) {
+          if(index < 0) throw py::value_error("face " + std::to_string(in.polygons.size()) + " has a negative vertex index");
+          indices.push_back(static_cast<std::size_t>(index));
+        }
+      } catch(const py::cast_error&) {
+        throw py::value_error("face " + std::to_string(in.polygons.size()) + " is not a sequence of integers");
+      }
+      in.polygons.push_back(std::move(indices));
+    }
+  } else
+    throw py::value_error("faces must be an integer array of shape (m, k) or a sequence of polygons (sequences of indices)");
+  return in;
+}
+
+// The checks and repairs of the tool, then the triangulated Surface_mesh. Runs without the GIL.
+void build(tools::Input_mesh& in)
+{
+  std::vector<std::array<std::size_t, 3>> triangles = tools::triangulate_soup(in, "input"); // checks indices, numbers
+  const std::string flat = tools::flat_shape(in);
+  if(!flat.empty()) throw std::runtime_error("input: " + flat);
+  tools::build_mesh(in, triangles, "input");
+}
+
+py::dict signature_statistics(const CGAL_ext::Poisson_signature_statistics& s)
+{
+  py::dict d;
+  d["grid_size"] = py::make_tuple(s.grid_size[0], s.grid_size[1], s.grid_size[2]);
+  d["voxel_size"] = s.voxel_size;
+  d["inside_voxels"] = s.inside_voxels;
+  d["solver_iterations"] = s.solver_iterations;
+  d["solver_relative_residual"] = s.solver_relative_residual;
+  d["max_potential"] = s.max_potential;
+  d["holes_closed"] = s.holes_closed;
+  d["border_edges"] = s.border_edges;
+  d["zero_signature_faces"] = s.zero_signature_faces;
+  d["estimated_bytes"] = s.estimated_bytes;
+  d["seconds_voxelize"] = s.seconds_voxelize;
+  d["seconds_solve"] = s.seconds_solve;
+  d["seconds_signature"] = s.seconds_signature;
+  return d;
+}
+
+template <typename T>
+py::array_t<T> to_numpy(const std::vector<T>& values)
+{
+  py::array_t<T> a(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), a.mutable_data());
+  return a;
+}
+
+py::object segment(const py::handle& vertices, const py::handle& faces, const Parameters& p, bool return_hierarchy,
+                   bool return_statistics)
+{
+  namespace P = CGAL_ext::parameters;
+  tools::Input_mesh in = input_mesh(vertices, faces);
+  const CGAL_ext::Decomposition_strategy s = strategy(p);
+  const CGAL_ext::Segmentation_method method = choice<CGAL_ext::Segmentation_method>(
+      "segmentation_method", p.segmentation_method,
+      {{"recursive_poisson", CGAL_ext::Segmentation_method::RECURSIVE_POISSON},
+       {"gorelick", CGAL_ext::Segmentation_method::GORELICK}});
+  CGAL_ext::Poisson_segmentation_statistics statistics;
+  std::vector<CGAL_ext::Segmented_part> hierarchy;
+  std::vector<std::size_t> labels;
+  {
+    py::gil_scoped_release no_gil; // the computation touches no Python object
+    build(in);
+    using Face = tools::Mesh::Face_index;
+    auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:label", 0).first;
+    CGAL_ext::poisson_segmentation(
+        in.mesh, label_map,
+        signature_parameters(p, &statistics.signature) | P::segmentation_method(method) | P::decomposition_strategy(s) |
+            P::exit_threshold(p.exit_threshold.value_or(CGAL_ext::defaults::exit_threshold_for(s))) |
+            P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
+            P::part_exit_threshold(p.part_exit_threshold) | P::core_region_slack(p.core_region_slack) |
+            P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
+            P::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
+            P::segmentation_hierarchy(&hierarchy));
+    std::vector<std::size_t> triangle_label(in.mesh.number_of_faces());
+    for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
+    labels = tools::per_input_face_label(in, triangle_label);
+  }
+  std::vector<std::int64_t> out(labels.begin(), labels.end());
+  py::object result = to_numpy(out);
+  if(!return_hierarchy && !return_statistics) return result;
+  py::list parts;
+  if(return_hierarchy) {
+    std::vector<std::vector<std::int64_t>> faces_of(hierarchy.size());
+    for(std::size_t f = 0; f < labels.size(); ++f)
+      if(labels[f] < faces_of.size()) faces_of[labels[f]].push_back(static_cast<std::int64_t>(f));
+    for(const CGAL_ext::Segmented_part& part : hierarchy) {
+      py::dict d;
+      d["label"] = part.label;
+      d["parent"] = part.parent;
+      d["level"] = part.level;
+      d["w_diff"] = part.w_diff;
+      d["faces"] = to_numpy(faces_of[part.label]);
+      parts.append(d);
+    }
+  }
+  py::dict stats;
+  if(return_statistics) {
+    stats["signature"] = signature_statistics(statistics.signature);
+    stats["components"] = statistics.components;
+    stats["parts"] = statistics.parts;
+    stats["decomposition_steps"] = statistics.decomposition_steps;
+    stats["levels"] = statistics.levels;
+    stats["seconds_dual_graph"] = statistics.seconds_dual_graph;
+    stats["seconds_decomposition"] = statistics.seconds_decomposition;
+    stats["seconds_refinement"] = statistics.seconds_refinement;
+  }
+  py::list tuple_items;
+  tuple_items.append(result);
+  if(return_hierarchy) tuple_items.append(parts);
+  if(return_statistics) tuple_items.append(stats);
+  return py::tuple(tuple_items);
+}
+
+py::object signature(const py::handle& vertices, const py::handle& faces, const Parameters& p, bool return_statistics)
+{
+  tools::Input_mesh in = input_mesh(vertices, faces);
+  CGAL_ext::Poisson_signature_statistics statistics;
+  std::vector<double> values;
+  {
+    py::gil_scoped_release no_gil;
+    build(in);
+    using Face = tools::Mesh::Face_index;
+    auto signature_map = in.mesh.add_property_map<Face, double>("f:signature", 0.0).first;
+    CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_parameters(p, &statistics));
+    std::vector<double> per_triangle(in.mesh.number_of_faces());
+    for(Face f : in.mesh.faces()) per_triangle[f.idx()] = signature_map[f];
+    values = tools::per_input_face_mean(in, per_triangle);
+  }
+  py::object result = to_numpy(values);
+  if(!return_statistics) return result;
+  return py::make_tuple(result, signature_statistics(statistics));
+}
+
+// A mesh file through the tool's checked readers: (vertices (n, 3) float64, faces (m, 3) int64,
+// or a list of int64 arrays when not every face is a triangle), as in the file.
+py::tuple read_mesh(const std::string& path)
+{
+  tools::Input_mesh in;
+  {
+    py::gil_scoped_release no_gil;
+    in = tools::read_input_mesh(path);
+  }
+  py::array_t<double> v({static_cast<py::ssize_t>(in.points.size()), py::ssize_t(3)});
+  auto vv = v.mutable_unchecked<2>();
+  for(std::size_t i = 0; i < in.points.size(); ++i)
+    for(int k = 0; k < 3; ++k) vv(static_cast<py::ssize_t>(i), k) = in.points[i][k];
+  bool triangles = true;
+  for(const auto& polygon : in.polygons) triangles = triangles && polygon.size() == 3;
+  if(triangles) {
+    py::array_t<std::int64_t> f({static_cast<py::ssize_t>(in.polygons.size()), py::ssize_t(3)});
+    auto ff = f.mutable_unchecked<2>();
+    for(std::size_t i = 0; i < in.polygons.size(); ++i)
+      for(int k = 0; k < 3; ++k) ff(static_cast<py::ssize_t>(i), k) = static_cast<std::int64_t>(in.polygons[i][k]);
+    return py::make_tuple(v, f);
+  }
+  py::list faces;
+  for(const auto& polygon : in.polygons) faces.append(to_numpy(std::vector<std::int64_t>(polygon.begin(), polygon.end())));
+  return py::make_tuple(v, faces);
+}
+
+// The keyword arguments of both calls, with the library's names and defaults.
+Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
+{
+  Parameters p;
+  for(const auto& item : kwargs) {
+    const std::string key = py::str(item.first);
+    const py::handle value = item.second;
+    auto as = [&](auto& field) {
+      try {
+        using T = std::decay_t<decltype(field)>;
+        if constexpr(std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>> ||
+                     std::is_same_v<T, std::optional<bool>>) {
+          if(value.is_none()) field.reset();
+          else field = value.cast<typename T::value_type>();
+        } else
+          field = value.cast<T>();
+      } catch(const py::cast_error&) {
+        throw py::type_error(key + " got a value of the wrong type: " + std::string(py::repr(value)));
+      }
+    };
+    if(key == "voxel_resolution") as(p.voxel_resolution);
+    else if(key == "voxelizer") as(p.voxelizer);
+    else if(key == "poisson_solver") as(p.poisson_solver);
+    else if(key == "solver_tolerance") as(p.solver_tolerance);
+    else if(key == "signature_ring") as(p.signature_ring);
+    else if(key == "principal_frame") as(p.principal_frame);
+    else if(key == "interpolated_signature") as(p.interpolated_signature);
+    else if(key == "close_holes") as(p.close_holes);
+    else if(key == "memory_limit") as(p.memory_limit);
+    else if(key == "decomposition_strategy") as(p.decomposition_strategy);
+    else if(key == "verbose") as(p.verbose);
+    else if(segmentation && key == "segmentation_method") as(p.segmentation_method);
+    else if(segmentation && key == "exit_threshold") as(p.exit_threshold);
+    else if(segmentation && key == "max_depth") as(p.max_depth);
+    else if(segmentation && key == "part_exit_threshold") as(p.part_exit_threshold);
+    else if(segmentation && key == "core_region_slack") as(p.core_region_slack);
+    else if(segmentation && key == "min_part_size") as(p.min_part_size);
+    else if(segmentation && key == "refine_boundaries") as(p.refine_boundaries);
+    else if(segmentation && key == "refinement_band") as(p.refinement_band);
+    else throw py::type_error("unexpected keyword argument '" + key + "'");
+  }
+  return p;
+}
+
+} // namespace
+
+PYBIND11_MODULE(poisson_segmentation, m)
+{
+  m.doc() = "3D mesh segmentation by the Poisson equation (Pan, Chen and Liu 2009), from the CGAL_ext package.";
+  // The library's documented errors, and the readers' and repairs', as ValueError.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if(p) std::rethrow_exception(p);
+    } catch(const py::builtin_exception&) {
+      throw; // ValueError, TypeError raised here on purpose: pybind11 translates them
+    } catch(const CGAL_ext::Invalid_input_error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch(const std::runtime_error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+  m.def(
+      "segment",
+      [](const py::handle& vertices, const py::handle& faces, bool return_hierarchy, bool return_statistics,
+         const py::kwargs& kwargs) {
+        return segment(vertices, faces, parameters_from(kwargs, true), return_hierarchy, return_statistics);
+      },
+      py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("return_hierarchy") = false,
+      py::arg("return_statistics") = false,
+      "segment(vertices, faces, *, return_hierarchy=False, return_statistics=False, **parameters)\n\n"
+      "Labels, one per face (int64, 0 is the main part of the largest component). vertices: (n, 3)\n"
+      "numbers; faces: (m, 3) integers, or a sequence of polygons (triangulated inside, labels stay\n"
+      "per face). parameters: the library's named parameters with its defaults (voxel_resolution=64,\n"
+      "voxelizer='aabb'|'zbuffer'|'side_of_mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
+      "solver_tolerance, signature_ring, principal_frame, interpolated_signature, close_holes,\n"
+      "memory_limit (bytes), segmentation_method='recursive_poisson'|'gorelick',\n"
+      "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, part_exit_threshold,\n"
+      "core_region_slack, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
+      "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"
+      "w_diff, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"
+      "input with the library's message.");
+  m.def(
+      "signature",
+      [](const py::handle& vertices, const py::handle& faces, bool return_statistics, const py::kwargs& kwargs) {
+        return signature(vertices, faces, parameters_from(kwargs, false), return_statistics);
+      },
+      py::arg("vertices"), py::arg("faces"), py::kw_only(), py::arg("return_statistics") = false,
+      "signature(vertices, faces, *, return_statistics=False, **parameters)\n\n"
+      "The Poisson signature of each face (float64), in mesh units squared; the signature's\n"
+      "parameters as in segment().");
+  m.def("read", &read_mesh, py::arg("path"),
+        "read(path) -> (vertices, faces)\n\n"
+        "A mesh file (OFF, OBJ, PLY, STL, each also .gz) through the tool's checked readers:\n"
+        "vertices (n, 3) float64, faces (m, 3) int64, or a list of int64 arrays when some face is\n"
+        "not a triangle. Raises ValueError with the reason on a bad file.");
+  m.attr("__version__") = CGAL_EXT_VERSION_STRING;
+}

@@ -1,0 +1,153 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
+"""The Python module against the C++ tool on the same meshes, its errors, and the GIL.
+
+Environment (set by ctest): CGAL_EXT_TOOL, the poisson_segment binary; CGAL_EXT_SAMPLE_MESH_DIR,
+CGAL's meshes (tests on them skip without it)."""
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import poisson_segmentation as ps
+
+TOOL = os.environ["CGAL_EXT_TOOL"]
+SAMPLES = os.environ.get("CGAL_EXT_SAMPLE_MESH_DIR", "")
+
+
+def tool(tmp_path, *args):
+    r = subprocess.run([TOOL, *args], capture_output=True, text=True)
+    return r.returncode, r.stderr
+
+
+@pytest.fixture(scope="module")
+def torso(tmp_path_factory):
+    """The tool's generated torso with five limbs, as a file, and the tool's labels for it."""
+    d = tmp_path_factory.mktemp("torso")
+    subprocess.run([TOOL, "--ply", str(d / "torso.ply"), "--seg", str(d / "torso.seg")], check=True, capture_output=True)
+    return d / "torso.ply", np.loadtxt(d / "torso.seg", dtype=np.int64)
+
+
+def elephant():
+    path = os.path.join(SAMPLES, "elephant.off")
+    if not SAMPLES or not os.path.exists(path):
+        pytest.skip("CGAL's sample meshes are not there")
+    return path
+
+
+def test_the_tools_labels_on_the_generated_shape(torso):
+    path, expected = torso
+    v, f = ps.read(str(path))
+    labels = ps.segment(v, f)
+    assert labels.dtype == np.int64 and labels.shape == (len(f),)
+    assert labels.max() + 1 == 6  # the torso and its five limbs
+    np.testing.assert_array_equal(labels, expected)
+
+
+def test_the_tools_labels_and_signature_on_the_elephant(tmp_path):
+    path = elephant()
+    assert tool(tmp_path, "--seg", str(tmp_path / "e.seg"), "--signature", str(tmp_path / "e.sig"), path)[0] == 0
+    v, f = ps.read(path)
+    np.testing.assert_array_equal(ps.segment(v, f), np.loadtxt(tmp_path / "e.seg", dtype=np.int64))
+    np.testing.assert_allclose(ps.signature(v, f), np.loadtxt(tmp_path / "e.sig"), rtol=1e-8, atol=1e-15)
+    # A parameter by its library name, as the tool's flag sets it.
+    assert tool(tmp_path, "--depth", "1", "--seg", str(tmp_path / "d1.seg"), path)[0] == 0
+    np.testing.assert_array_equal(ps.segment(v, f, max_depth=1), np.loadtxt(tmp_path / "d1.seg", dtype=np.int64))
+
+
+def test_any_numeric_dtype_and_plain_lists(torso):
+    v, f = ps.read(str(torso[0]))
+    reference = ps.segment(v, f)
+    np.testing.assert_array_equal(ps.segment(v.astype(np.float32).astype(np.float64), f.astype(np.int32)),
+                                  ps.segment(v.astype(np.float32), f.astype(np.uint32)))
+    np.testing.assert_array_equal(ps.segment(v, f.tolist()), reference)
+    np.testing.assert_array_equal(ps.segment(np.asfortranarray(v), np.asfortranarray(f)), reference)
+
+
+def test_polygon_faces_keep_one_label_per_face():
+    v = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0], [0, 0, 1], [1, 0, 1], [1, 1, 1], [0, 1, 1]], float)
+    quads = [[0, 3, 2, 1], [4, 5, 6, 7], [0, 1, 5, 4], [2, 3, 7, 6], [1, 2, 6, 5], [0, 4, 7, 3]]
+    labels = ps.segment(v, quads)
+    assert labels.shape == (6,)
+    np.testing.assert_array_equal(ps.segment(v, np.array(quads)), labels)
+    assert ps.signature(v, quads).shape == (6,)
+
+
+def test_hierarchy_and_statistics(torso):
+    v, f = ps.read(str(torso[0]))
+    labels, parts, stats = ps.segment(v, f, return_hierarchy=True, return_statistics=True)
+    assert [p["label"] for p in parts] == list(range(labels.max() + 1))
+    assert sum(len(p["faces"]) for p in parts) == len(f)
+    for p in parts:
+        assert np.all(labels[p["faces"]] == p["label"])
+        assert (p["parent"] == -1) == (p["level"] == 1)
+    assert stats["parts"] == labels.max() + 1 and stats["components"] == 1
+    assert stats["signature"]["inside_voxels"] > 0
+    only_stats = ps.segment(v, f, return_statistics=True)
+    assert len(only_stats) == 2 and isinstance(only_stats[1], dict)
+
+
+def test_read_keeps_polygons(tmp_path):
+    (tmp_path / "q.off").write_text("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
+    v, f = ps.read(str(tmp_path / "q.off"))
+    assert v.shape == (4, 3) and isinstance(f, list) and f[0].tolist() == [0, 1, 2, 3]
+
+
+@pytest.mark.parametrize("vertices, faces, message", [
+    (np.zeros((4, 2)), [[0, 1, 2]], "vertices must be an array of shape"),
+    ("abc", [[0, 1, 2]], "vertices must be an array of shape"),
+    (np.eye(3), np.array([[0.0, 1.0, 2.0]]), "faces must be integers"),
+    (np.eye(3), [[0, 1, 7]], "face 0 refers to vertex 7 of 3"),
+    (np.eye(3), [[0, 1, -2]], "negative vertex index"),
+    (np.eye(3), [["a", 1, 2]], "is not a sequence of integers"),
+    (np.eye(3), 5, "faces must be an integer array"),
+    (np.zeros((0, 3)), np.zeros((0, 3), int), "no faces"),
+    (np.array([[0, 0, 0], [1, 0, 0], [np.nan, 1, 0]]), [[0, 1, 2]], "non-finite coordinate"),
+])
+def test_bad_input_is_a_value_error(vertices, faces, message):
+    with pytest.raises(ValueError, match=message):
+        ps.segment(vertices, faces)
+
+
+def test_the_librarys_error_is_a_value_error_with_its_message(torso, tmp_path):
+    status, stderr = tool(tmp_path, "--memory-limit", "0.00001", str(torso[0]))
+    assert status == 1
+    v, f = ps.read(str(torso[0]))
+    with pytest.raises(ValueError) as error:
+        ps.segment(v, f, memory_limit=1e4)
+    assert str(error.value) in stderr  # the tool prints the same message, with its flag after it
+    with pytest.raises(ValueError, match="a flat surface: all 3 points lie in one plane"):
+        ps.segment(np.eye(3), [[0, 1, 2]])
+
+
+def test_bad_parameters(torso):
+    v, f = ps.read(str(torso[0]))
+    with pytest.raises(TypeError, match="unexpected keyword argument 'resolution'"):
+        ps.segment(v, f, resolution=64)
+    with pytest.raises(TypeError, match="wrong type"):
+        ps.segment(v, f, voxel_resolution="high")
+    with pytest.raises(ValueError, match="poisson_solver takes 'multigrid', 'cg', 'cholesky'"):
+        ps.segment(v, f, poisson_solver="magic")
+    with pytest.raises(TypeError, match="unexpected keyword argument 'max_depth'"):
+        ps.signature(v, f, max_depth=1)  # a segmentation parameter
+    with pytest.raises(ValueError):
+        ps.read(str(torso[0]) + ".missing")
+
+
+def test_the_gil_is_released_while_it_computes(torso):
+    v, f = ps.read(str(torso[0]))
+    started, result = threading.Event(), []
+
+    def work():
+        started.set()
+        result.append(ps.segment(v, f, voxel_resolution=128))
+
+    t = threading.Thread(target=work)
+    t.start()
+    started.wait()
+    python_steps = 0
+    while t.is_alive():  # runs only if the computation does not hold the GIL
+        python_steps += 1
+    t.join()
+    assert len(result) == 1 and python_steps > 10000
