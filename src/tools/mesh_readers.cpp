@@ -63,11 +63,13 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
       if(const std::string problem = vertex_problem(); !problem.empty()) return problem;
       element = true;
       element_name.clear();
-      long double count = 0;
-      if(words >> element_name >> count) {
-        if(count < 0) return "a negative element count";
-        announced += static_cast<std::uintmax_t>((std::min)(count, 1e18L));
-      }
+      // The count as CGAL reads it would be the digits before any junk ("12abc": 12), and a
+      // count we misread is one we cannot bound (found by the fuzzer: a hang on 4e14 rows).
+      std::string count;
+      if(!(words >> element_name >> count) || count.find_first_not_of("0123456789") != std::string::npos)
+        return "a malformed PLY element line '" + line.substr(0, 40) + "'";
+      announced += count.size() > 18 ? std::uintmax_t(1e18) : std::stoull(count);
+      if(announced > std::uintmax_t(1e18)) announced = std::uintmax_t(1e18);
     } else if(keyword == "property" && !element)
       return "a PLY property before any element";
     else if(keyword == "property" && element_name == "vertex") {
