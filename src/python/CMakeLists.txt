@@ -1,18 +1,26 @@
-# The Python module poisson_segmentation (pybind11): on by default when pybind11 is found.
-find_package(pybind11 2.6 CONFIG QUIET)
-option(CGAL_EXT_BUILD_PYTHON "Build the Python module poisson_segmentation (needs pybind11)" ${pybind11_FOUND})
+# The Python module poisson_segmentation (pybind11): built when pybind11 and Python's headers are
+# found (Debian: pybind11-dev python3-dev), unless CGAL_EXT_BUILD_PYTHON is OFF.
+option(CGAL_EXT_BUILD_PYTHON "Build the Python module poisson_segmentation (needs pybind11)" ON)
 if(NOT CGAL_EXT_BUILD_PYTHON)
   return()
 endif()
+# CMake's FindPython first: pybind11's own search stops the configuration when an interpreter
+# on the PATH is broken, where this one only says it found none.
+find_package(Python 3.7 COMPONENTS Interpreter Development.Module QUIET)
+if(Python_FOUND)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG QUIET)
+endif()
 if(NOT pybind11_FOUND)
-  message(FATAL_ERROR "CGAL_EXT_BUILD_PYTHON needs pybind11 (Debian: pybind11-dev python3-dev)")
+  message(STATUS "CGAL_ext: no pybind11 or no Python headers: the Python module is not built")
+  return()
 endif()
 # Where `python3` looks for modules under the prefix: Debian's own path for /usr (the .deb),
 # the interpreter's versioned site-packages elsewhere (then add it to PYTHONPATH).
 if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
   set(default_python_dir "lib/python3/dist-packages")
 else()
-  set(default_python_dir "lib/python${PYTHON_VERSION_MAJOR}.${PYTHON_VERSION_MINOR}/site-packages")
+  set(default_python_dir "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages")
 endif()
 set(CGAL_EXT_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING "Install folder of the Python module, under the prefix")
 
@@ -24,4 +32,4 @@ set_target_properties(poisson_segmentation_python PROPERTIES OUTPUT_NAME poisson
 target_link_libraries(poisson_segmentation_python PRIVATE CGAL_ext_tools)
 target_compile_definitions(poisson_segmentation_python PRIVATE CGAL_EXT_VERSION_STRING="${PROJECT_VERSION}")
 install(TARGETS poisson_segmentation_python LIBRARY DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR} COMPONENT python)
-set(CGAL_EXT_PYTHON_EXECUTABLE "${PYTHON_EXECUTABLE}" CACHE INTERNAL "the interpreter the module is built for")
+set(CGAL_EXT_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" CACHE INTERNAL "the interpreter the module is built for")
