@@ -91,3 +91,4 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfigVersi
                                  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/CGAL_extConfigVersion.cmake
         DESTINATION ${CGAL_EXT_INSTALL_CMAKEDIR})
+include(cmake/Packaging.cmake)

@@ -17,6 +17,11 @@ add_test(NAME poisson_segment_bad_input
                  ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
 add_test(NAME install_and_find_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 6 parts")
+find_program(DPKG_DEB dpkg-deb)
+if(DPKG_DEB)
+  add_test(NAME debian_package COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/deb_test.sh ${CMAKE_BINARY_DIR})
+  set_tests_properties(debian_package PROPERTIES PASS_REGULAR_EXPRESSION "outside project: [0-9]+ faces, 6 parts")
+endif()
 add_test(NAME poisson_segment_batch COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/batch_test.sh $<TARGET_FILE:poisson_segment>)
 # MeshLab reads the PLY's face colours and quality (skipped without meshlabserver).
 add_test(NAME meshlab_reads_the_ply

@@ -15,9 +15,10 @@ if(NOT pybind11_FOUND)
   message(STATUS "CGAL_ext: no pybind11 or no Python headers: the Python module is not built")
   return()
 endif()
-# Where `python3` looks for modules under the prefix: Debian's own path for /usr (the .deb),
-# the interpreter's versioned site-packages elsewhere (then add it to PYTHONPATH).
-if(CMAKE_INSTALL_PREFIX STREQUAL "/usr")
+# Where `python3` looks for modules: Debian's python3 in /usr/lib/python3/dist-packages (so the
+# .deb, installed under /usr, is found), any other in its versioned site-packages under the
+# prefix (then add that to PYTHONPATH).
+if(Python_SITEARCH MATCHES "/lib/python3/dist-packages$")
   set(default_python_dir "lib/python3/dist-packages")
 else()
   set(default_python_dir "lib/python${Python_VERSION_MAJOR}.${Python_VERSION_MINOR}/site-packages")
@@ -33,3 +34,4 @@ target_link_libraries(poisson_segmentation_python PRIVATE CGAL_ext_tools)
 target_compile_definitions(poisson_segmentation_python PRIVATE CGAL_EXT_VERSION_STRING="${PROJECT_VERSION}")
 install(TARGETS poisson_segmentation_python LIBRARY DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR} COMPONENT python)
 set(CGAL_EXT_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" CACHE INTERNAL "the interpreter the module is built for")
+set(CGAL_EXT_PYTHON_VERSION_MINOR "${Python_VERSION_MINOR}" CACHE INTERNAL "its minor version (the package's dependency)")
