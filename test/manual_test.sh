@@ -22,6 +22,9 @@ for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ri
          segmentation_statistics signature_map decomposition_log vertex_point_map; do
   grep -q "<code>[^<]*\b$p\b" "$reference" || { echo "FAIL: named parameter $p not in the reference"; fail=1; }
 done
+for f in "segment(vertices, faces" "signature(vertices, faces" "read(path)" return_hierarchy ValueError; do
+  grep -qF "$f" "$html/index.html" || { echo "FAIL: the Python API's $f not in the manual"; fail=1; }
+done
 for f in poisson_segmentation poisson_shape_signature voxelize; do
   grep -q "$f" "$reference" || { echo "FAIL: $f not in the reference"; fail=1; }
 done
