@@ -142,7 +142,9 @@ std::string segment_in_child(const Options& one)
   std::string failure;
   try {
     const Mesh_result r = segment_mesh(one);
-    print_notes(one, r);
+    std::ostringstream notes; // one write, not interleaved with another process's lines
+    print_notes(one, r, notes);
+    std::cerr << notes.str();
     return join(json_report(one, r).add("status", "ok").str(), "", text_report(one, r));
   } catch(const std::bad_alloc&) {
     failure = "out of memory (lower --resolution)";

@@ -26,7 +26,7 @@ int main(int argc, char** argv)
   try {
     if(o.batch) return run_batch(o);
     const Mesh_result r = segment_mesh(o);
-    print_notes(o, r);
+    print_notes(o, r, std::cerr);
     std::cout << (o.json ? json_report(o, r).str() : text_report(o, r)) << std::endl;
     return 0;
   } catch(const Usage_error& e) {

@@ -81,12 +81,12 @@ std::string text_report(const Options& o, const Mesh_result& r)
   return t.str();
 }
 
-void print_notes(const Options& o, const Mesh_result& r)
+void print_notes(const Options& o, const Mesh_result& r, std::ostream& out)
 {
   const std::string name = mesh_name(o);
   const auto& sig = r.statistics.signature;
   auto note = [&](std::size_t count, const std::string& what) {
-    if(count > 0) std::cerr << "poisson_segment: note: " << name << ": " << count << ' ' << what << '\n';
+    if(count > 0) out << "poisson_segment: note: " << name << ": " << count << ' ' << what << '\n';
   };
   note(r.repairs.merged_points, "vertices at the position of another merged");
   note(r.repairs.degenerate_faces, "faces with fewer than 3 distinct vertices dropped (labelled as a neighbour)");
@@ -97,11 +97,11 @@ void print_notes(const Options& o, const Mesh_result& r)
   // U of a ball of r voxels peaks at r^2/6: under 0.75, nothing is 5 voxels across (the
   // thinnest PSB meshes, glasses, reach 0.8 at the default resolution).
   if(sig.inside_voxels > 0 && sig.max_potential < 0.75)
-    std::cerr << "poisson_segment: warning: " << name << ": the shape is at most "
+    out << "poisson_segment: warning: " << name << ": the shape is at most "
               << static_cast<int>(std::ceil(2 * std::sqrt(6 * sig.max_potential) - 1e-9))
               << " voxels across at its thickest, too few for a meaningful signature; raise --resolution\n";
   if(sig.zero_signature_faces * 100 > r.triangles)
-    std::cerr << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of " << r.triangles
+    out << "poisson_segment: warning: " << name << ": " << sig.zero_signature_faces << " of " << r.triangles
               << " faces are thinner than a voxel (signature 0); raise --resolution\n";
 }
 

@@ -10,6 +10,7 @@
 
 #include <tools/json_writer.h>
 
+#include <ostream>
 #include <string>
 
 namespace poisson_segment {
@@ -23,8 +24,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r);
 /// The one-line summary printed without --json.
 std::string text_report(const Options& o, const Mesh_result& r);
 
-/// One line on stderr per repair made and per doubtful property of the input.
-void print_notes(const Options& o, const Mesh_result& r);
+/// One line per repair made and per doubtful property of the input, on `out` (stderr).
+void print_notes(const Options& o, const Mesh_result& r, std::ostream& out);
 
 } // namespace poisson_segment
 
