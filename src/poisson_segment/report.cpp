@@ -3,7 +3,7 @@
 #include "report.h"
 
 #include <cmath>
-#include <iostream>
+#include <ostream>
 #include <sstream>
 #include <vector>
 
