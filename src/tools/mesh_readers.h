@@ -25,6 +25,12 @@ using Point = Kernel::Point_3;
 /// headers never reach it. Reads the header only; the caller rewinds the stream.
 std::string ply_header_problem(std::istream& is, std::uintmax_t size);
 
+/// Why the data of a PLY whose header `ply_header_problem` accepted cannot be read safely, or "":
+/// a list (a face's vertex indices) whose count needs more bytes than the file has left, which
+/// CGAL 5.5 would allocate before it found the file short (found by the fuzzer: 8.6 GB for a
+/// file of 1 KB). Scans the stream from its start; O(file).
+std::string ply_list_problem(std::istream& is);
+
 /// Reads an ASCII OFF file ([ST][C][N][4]OFF, comments, colours and normals ignored) into a
 /// polygon soup; returns the reason on malformed input, "binary" for OFF BINARY (left to CGAL).
 /// Our own reader because CGAL 5.5's OFF scanner, fed mutated files, reads past a colour
