@@ -15,6 +15,7 @@
 #include <cstring>
 #include <iostream>
 #include <iterator>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
@@ -42,7 +43,20 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
   std::string line;
   if(!std::getline(is, line) || line.rfind("ply", 0) != 0) return "not a PLY file";
   bool element = false;
+  int formats = 0;
   std::string element_name;
+  // "property TYPE NAME" or "property list COUNT_TYPE ITEM_TYPE NAME" with PLY's type names.
+  auto known_types = [](const std::string& property) {
+    static const std::set<std::string> types = {"char",  "uchar",  "short", "ushort", "int",   "uint",
+                                                "float", "double", "int8",  "uint8",  "int16", "uint16",
+                                                "int32", "uint32", "float32", "float64"};
+    std::istringstream words(property);
+    std::string keyword, type, count_type, item_type;
+    words >> keyword >> type;
+    if(type != "list") return types.count(type) > 0;
+    words >> count_type >> item_type;
+    return types.count(count_type) > 0 && types.count(item_type) > 0;
+  };
   std::uintmax_t announced = 0;
   int coordinates = 0; // of the vertex element: bit 0 x, 1 y, 2 z, each a float or double
   auto vertex_problem = [&]() -> std::string {
@@ -74,6 +88,17 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
       if(announced > std::uintmax_t(1e18)) announced = std::uintmax_t(1e18);
     } else if(keyword == "property" && !element)
       return "a PLY property before any element";
+    else if(keyword == "format") {
+      // One format, one of PLY's three: the data scan (ply_list_problem) must read the file as
+      // CGAL does (found by the fuzzer: a second format line).
+      std::string name;
+      words >> name;
+      if(formats++ > 0) return "a PLY header with two format lines";
+      if(name != "ascii" && name != "binary_little_endian" && name != "binary_big_endian")
+        return "an unknown PLY format '" + name.substr(0, 40) + "'";
+    }
+    else if(keyword == "property" && !known_types(line))
+      return "a PLY property of an unknown type '" + line.substr(0, 40) + "'";
     else if(keyword == "property" && element_name == "vertex") {
       // CGAL 5.5 reads coordinates as float or double only: another type is a null dereference.
       // A list named like a coordinate is a null dereference too (found by the fuzzer), and so
