@@ -6,6 +6,21 @@ if(NOT CGAL_EXT_BUILD_PYTHON)
 endif()
 # CMake's FindPython first: pybind11's own search stops the configuration when an interpreter
 # on the PATH is broken, where this one only says it found none.
+# The interpreter whose NumPy the module and its tests use: the first python3 on the PATH (a
+# venv, pyenv) may have none where the system's has it.
+if(NOT DEFINED Python_EXECUTABLE)
+  foreach(candidate python3 /usr/bin/python3)
+    find_program(python_candidate NAMES ${candidate} NO_CACHE)
+    if(python_candidate)
+      execute_process(COMMAND ${python_candidate} -c "import numpy" RESULT_VARIABLE no_numpy OUTPUT_QUIET ERROR_QUIET)
+      if(no_numpy EQUAL 0)
+        set(Python_EXECUTABLE ${python_candidate})
+        break()
+      endif()
+    endif()
+    unset(python_candidate)
+  endforeach()
+endif()
 find_package(Python 3.7 COMPONENTS Interpreter Development.Module QUIET)
 if(Python_FOUND)
   set(PYBIND11_FINDPYTHON ON)
