@@ -142,12 +142,17 @@ std::string ply_list_problem(std::istream& is)
   };
   std::vector<Element> elements;
   std::string line, format;
-  while(std::getline(is, line) && line != "end_header" && line != "end_header\r") {
+  while(std::getline(is, line)) {
     std::istringstream words(line);
     std::string keyword, a, b, c;
     words >> keyword >> a >> b >> c;
+    if(keyword == "end_header") break; // where ply_header_problem ends it too
     if(keyword == "format") format = a;
-    else if(keyword == "element") elements.push_back({std::stoull(b), {}});
+    else if(keyword == "element") {
+      std::uintmax_t rows = 0;
+      if(std::from_chars(b.data(), b.data() + b.size(), rows).ec != std::errc()) return "a malformed PLY element line";
+      elements.push_back({rows, {}});
+    }
     else if(keyword == "property" && !elements.empty())
       elements.back().properties.push_back(a == "list" ? Property{type_size(b), type_size(c)} : Property{0, type_size(a)});
   }
