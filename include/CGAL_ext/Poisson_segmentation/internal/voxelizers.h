@@ -125,14 +125,49 @@ struct Projected_triangle
   }
 };
 
+// A grid column's line along x, at (y, z), as a query of the AABB tree.
+struct Column_query
+{
+  double y, z;
+};
+
+// Collects the primitives whose box the column's line meets: two comparisons per node, where a
+// `CGAL::Ray_3` query would evaluate a filtered ray-box predicate. The box test is exact in
+// doubles; the caller's exact projected test decides each candidate.
+template <typename Primitive>
+struct Column_traversal
+{
+  std::vector<typename Primitive::Id>* hits;
+  bool go_further() const { return true; }
+  void intersection(const Column_query&, const Primitive& primitive) const { hits->push_back(primitive.id()); }
+  template <typename Node>
+  bool do_intersect(const Column_query& q, const Node& node) const
+  {
+    const CGAL::Bbox_3& b = node.bbox();
+    return b.ymin() <= q.y && q.y <= b.ymax() && b.zmin() <= q.z && q.z <= b.zmax();
+  }
+};
+
+// Whether a centre of the grid's voxels along `axis` lies in [lo, hi].
+inline bool has_centre_within(const Voxel_grid& grid, int axis, double lo, double hi)
+{
+  const double h = grid.voxel_size();
+  // The first centre at or above lo, found from a guess one voxel low (rounding).
+  int i = (std::max)(0, static_cast<int>(std::floor((lo - grid.origin()[axis]) / h - 0.5)) - 1);
+  if(!(i < grid.size(axis))) return false;
+  while(i < grid.size(axis) && grid.centre(axis, i) < lo) ++i;
+  return i < grid.size(axis) && grid.centre(axis, i) <= hi;
+}
+
 /// Marks the voxels of `grid` whose centre is inside the closed surface made of `triangles`:
-/// one ray along x per grid column, its crossings collected with one `CGAL::AABB_tree`
-/// (`all_intersected_primitives`), each tested exactly in projection under the top-left rule and
-/// sorted; a centre is inside when the winding number there, the signed count of the crossings
-/// before it, is not 0. On a closed surface without self-intersections this is ray parity; where
-/// shells overlap or a surface passes through itself, the union of what they enclose is inside,
-/// and the orientation (outward or inward) does not matter. A column whose crossings do not sum
-/// to 0 crosses an open surface: its last crossing is ignored.
+/// one line along x per grid column, its crossings collected with one `CGAL::AABB_tree` of the
+/// triangles whose projected box holds a column's centre (the others meet no column: on a fine
+/// mesh that is most of them), each candidate tested exactly in projection under the top-left
+/// rule and sorted; a centre is inside when the winding number there, the signed count of the
+/// crossings before it, is not 0. On a closed surface without self-intersections this is ray
+/// parity; where shells overlap or a surface passes through itself, the union of what they
+/// enclose is inside, and the orientation (outward or inward) does not matter. A column whose
+/// crossings do not sum to 0 crosses an open surface: its last crossing is ignored.
 inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
                                    const std::vector<std::array<std::size_t, 3>>& triangles,
                                    Voxel_grid& grid)
@@ -148,6 +183,9 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
   for(const auto& t : triangles) {
     Projected_triangle pt(geometry, t, axis);
     if(pt.degenerate) continue; // parallel to the rays: never crossed, only touched
+    if(!has_centre_within(grid, 1, (std::min)({pt.u[0], pt.u[1], pt.u[2]}), (std::max)({pt.u[0], pt.u[1], pt.u[2]})) ||
+       !has_centre_within(grid, 2, (std::min)({pt.v[0], pt.v[1], pt.v[2]}), (std::max)({pt.v[0], pt.v[1], pt.v[2]})))
+      continue;
     const auto& p = geometry.points;
     tree_triangles.emplace_back(K::Point_3(p[t[0]][0], p[t[0]][1], p[t[0]][2]),
                                 K::Point_3(p[t[1]][0], p[t[1]][1], p[t[1]][2]),
@@ -159,8 +197,8 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
   const Tree tree(tree_triangles.begin(), tree_triangles.end());
 
   const int nx = grid.size(0), ny = grid.size(1), nz = grid.size(2);
-  const double x_start = grid.origin()[0] - grid.voxel_size();
   std::vector<Triangle_list::const_iterator> hit_primitives;
+  Column_traversal<Primitive> traversal{&hit_primitives};
   std::vector<std::pair<double, std::size_t>> crossings; // depth, triangle
   // Interpolated depths are inexact: a voxel centre this close to one is decided exactly.
   const double tie = 1e-6 * grid.voxel_size();
@@ -170,8 +208,7 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
       const double y = grid.centre(1, j);
       hit_primitives.clear();
       crossings.clear();
-      tree.all_intersected_primitives(K::Ray_3(K::Point_3(x_start, y, z), K::Vector_3(1, 0, 0)),
-                                      std::back_inserter(hit_primitives));
+      tree.traversal(Column_query{y, z}, traversal);
       for(auto it : hit_primitives) {
         const std::size_t t = static_cast<std::size_t>(it - tree_triangles.cbegin());
         if(projected[t].covers_half_open(y, z)) crossings.emplace_back(projected[t].depth_at(y, z), t);
