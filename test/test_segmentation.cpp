@@ -366,7 +366,9 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
                     .face;
   CGAL_ext::internal::recursive_decomposition(dual, signature, all, p, label);
   std::size_t parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
-  for(int part = 1; part < static_cast<int>(parts); ++part) CGAL_ext::internal::refine_part_boundary(dual, label, part, {});
+  CGAL_ext::internal::Geodesic_search search(dual);
+  for(int part = 1; part < static_cast<int>(parts); ++part)
+    CGAL_ext::internal::refine_part_boundary(dual, label, part, {}, search);
   CGAL_ext::internal::keep_parts_connected(dual, label);
   parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
   EXPECT_EQ(parts, 5u);

@@ -41,9 +41,9 @@ inline double crease_cost(const Dual_edge& e, double convex_weight)
 }
 
 /// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
-/// other parts are left alone. Returns what was done.
+/// other parts are left alone. `search` is a workspace on `d`. Returns what was done.
 inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,
-                                              const Refinement_parameters& p)
+                                              const Refinement_parameters& p, Geodesic_search& search)
 {
   Refinement_report report;
   report.part = part;
@@ -63,26 +63,51 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   }
   if(boundary.empty()) return report;
 
-  std::vector<double> distance;
-  geodesic_distances(d, boundary, region, distance);
-  double deepest_part = 0, deepest_main = 0;
-  for(std::size_t f = 0; f < n; ++f) {
-    if(!region[f] || !std::isfinite(distance[f])) continue;
-    (label[f] == part ? deepest_part : deepest_main) = (std::max)(label[f] == part ? deepest_part : deepest_main, distance[f]);
-  }
+  // Each side's band is at most `band` wide and at most half as deep as the side: the search
+  // can stop at twice the band, as a side reaching beyond that has the full band.
   const double band = p.band * std::sqrt(part_area);
-  const double band_part = (std::min)(band, 0.5 * deepest_part), band_main = (std::min)(band, 0.5 * deepest_main);
+  search.run(boundary, region, 2 * band);
+  const std::vector<double>& distance = search.distances();
+  double deepest[2] = {0, 0}; // main part, part: the farthest settled face
+  std::size_t settled[2] = {0, 0}, reached[2] = {0, 0}, total[2] = {0, 0};
+  for(std::size_t f : search.settled()) {
+    const int side = label[f] == part ? 1 : 0;
+    deepest[side] = (std::max)(deepest[side], distance[f]);
+    ++settled[side];
+  }
+  for(std::size_t f : search.reached()) ++reached[label[f] == part ? 1 : 0];
+  for(std::size_t f = 0; f < n; ++f)
+    if(region[f]) ++total[label[f] == part ? 1 : 0];
+  bool beyond[2] = {false, false}; // the side has a face farther than twice the band
+  std::vector<char> connected;
+  for(int side = 0; side < 2; ++side) {
+    if(search.exhausted() || settled[side] == total[side]) continue;
+    if(reached[side] > settled[side]) { // a face left in the queue lies beyond the radius
+      beyond[side] = true;
+      continue;
+    }
+    // Faces of the side the search did not reach: beyond the radius, or not connected at all.
+    if(connected.empty()) {
+      std::vector<int> component;
+      dual_connected_components(d, component, region);
+      std::vector<char> with_boundary(n, 0);
+      for(std::size_t f : boundary) with_boundary[static_cast<std::size_t>(component[f])] = 1;
+      connected.assign(n, 0);
+      for(std::size_t f = 0; f < n; ++f) connected[f] = region[f] && with_boundary[static_cast<std::size_t>(component[f])];
+    }
+    for(std::size_t f = 0; f < n && !beyond[side]; ++f)
+      if(connected[f] && (label[f] == part ? 1 : 0) == side && !std::isfinite(distance[f])) beyond[side] = true;
+  }
+  const double band_part = beyond[1] ? band : (std::min)(band, 0.5 * deepest[1]);
+  const double band_main = beyond[0] ? band : (std::min)(band, 0.5 * deepest[0]);
 
-  // The search region R_S and its nodes.
+  // The search region R_S and its nodes, by face index.
   std::vector<long> node(n, -1);
   std::vector<std::size_t> faces;
-  for(std::size_t f = 0; f < n; ++f) {
-    if(!region[f] || !std::isfinite(distance[f])) continue;
-    if(distance[f] < (label[f] == part ? band_part : band_main)) {
-      node[f] = static_cast<long>(faces.size());
-      faces.push_back(f);
-    }
-  }
+  for(std::size_t f : search.settled())
+    if(distance[f] < (label[f] == part ? band_part : band_main)) faces.push_back(f);
+  std::sort(faces.begin(), faces.end());
+  for(std::size_t i = 0; i < faces.size(); ++i) node[faces[i]] = static_cast<long>(i);
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
 

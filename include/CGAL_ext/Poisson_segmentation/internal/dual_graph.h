@@ -13,6 +13,7 @@
 #include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/filtered_graph.hpp>
+#include <boost/graph/two_bit_color_map.hpp>
 
 #include <array>
 #include <cmath>
@@ -139,69 +140,113 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   return d;
 }
 
-struct Search_radius_reached
-{};
-
-// Ends Dijkstra once the nearest unsettled face lies beyond the radius.
-struct Radius_visitor : boost::default_dijkstra_visitor
-{
-  const std::vector<double>* distance = nullptr;
-  double radius = std::numeric_limits<double>::infinity();
-  template <typename Vertex, typename Graph>
-  void examine_vertex(Vertex v, const Graph&) const
-  {
-    if((*distance)[v] > radius) throw Search_radius_reached();
-  }
-};
-
-/// Geodesic distances on the dual graph (sum of centroid-to-centroid lengths) from `sources`,
-/// through the faces with `allowed[f]` only; unreached faces get +infinity. With `predecessor`
-/// the shortest-path tree too (a source is its own predecessor). Dijkstra through Boost.Graph.
-/// With `radius`, the search stops there: distances up to `radius` are exact, beyond it a face
-/// has +infinity or a value above `radius`.
-inline void geodesic_distances(const Dual_graph& d, const std::vector<std::size_t>& sources,
-                               const std::vector<char>& allowed, std::vector<double>& distance,
-                               std::vector<std::size_t>* predecessor = nullptr,
-                               double radius = std::numeric_limits<double>::infinity())
+/// Dijkstra's searches (Boost.Graph's) for geodesic distances on one dual graph, the sum of
+/// centroid-to-centroid lengths, that keep their state from one search to the next: a search
+/// resets only the faces the previous one reached, so one that stays near its sources costs in
+/// proportion to what it reaches, not to the size of the mesh.
+class Geodesic_search
 {
   using Graph = Dual_graph::Graph;
   using Vertex = boost::graph_traits<Graph>::vertex_descriptor;
+  using Index_map = boost::property_map<Graph, boost::vertex_index_t>::const_type;
+
+  struct Radius_reached
+  {};
+
+  // Records the faces reached and settled, and ends the search once the nearest unsettled face
+  // lies beyond the radius.
+  struct Recorder : boost::default_dijkstra_visitor
+  {
+    Geodesic_search* search;
+    template <typename G>
+    void discover_vertex(Vertex v, const G&) const
+    {
+      search->m_reached.push_back(static_cast<std::size_t>(v));
+    }
+    template <typename G>
+    void examine_vertex(Vertex v, const G&) const
+    {
+      if(search->m_distance[v] > search->m_radius) throw Radius_reached();
+      search->m_settled.push_back(static_cast<std::size_t>(v));
+    }
+  };
+
   struct Allowed_vertex
   {
     const std::vector<char>* mask = nullptr;
     bool operator()(Vertex v) const { return (*mask)[v] != 0; }
   };
-  const boost::filtered_graph<Graph, boost::keep_all, Allowed_vertex> fg(d.graph, boost::keep_all(), Allowed_vertex{&allowed});
-  const std::size_t n = d.number_of_faces();
-  distance.assign(n, std::numeric_limits<double>::infinity());
-  std::vector<std::size_t> local_predecessor;
-  std::vector<std::size_t>& pred = predecessor ? *predecessor : local_predecessor;
-  pred.resize(n);
-  for(std::size_t v = 0; v < n; ++v) pred[v] = v;
-  std::vector<Vertex> starts;
-  for(std::size_t s : sources)
-    if(allowed[s]) starts.push_back(static_cast<Vertex>(s));
-  if(starts.empty()) return;
-  const auto index = boost::get(boost::vertex_index, d.graph);
-  Radius_visitor visitor;
-  visitor.distance = &distance;
-  visitor.radius = radius;
-  try {
-    boost::dijkstra_shortest_paths(
-        fg, starts.begin(), starts.end(), boost::make_iterator_property_map(pred.begin(), index),
-        boost::make_iterator_property_map(distance.begin(), index), boost::get(&Dual_edge::length, d.graph), index,
-        std::less<double>(), boost::closed_plus<double>(), std::numeric_limits<double>::infinity(), 0.0, visitor);
-  } catch(const Search_radius_reached&) {
-  }
-}
 
-/// The faces on the shortest path from the tree's source to `target`, source first.
-inline std::vector<std::size_t> shortest_path_to(const std::vector<std::size_t>& predecessor, std::size_t target)
-{
-  std::vector<std::size_t> path = {target};
-  while(predecessor[path.back()] != path.back()) path.push_back(predecessor[path.back()]);
-  return std::vector<std::size_t>(path.rbegin(), path.rend());
-}
+public:
+  explicit Geodesic_search(const Dual_graph& d)
+    : m_dual(&d), m_distance(d.number_of_faces(), std::numeric_limits<double>::infinity()),
+      m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph))
+  {
+    for(std::size_t f = 0; f < m_predecessor.size(); ++f) m_predecessor[f] = f;
+  }
+
+  /// Distances from `sources` through the faces with `allowed[f]` only, and the shortest-path
+  /// tree. With `radius`, the search stops there: distances up to `radius` are exact, beyond
+  /// it a face has +infinity or a value above `radius`.
+  void run(const std::vector<std::size_t>& sources, const std::vector<char>& allowed,
+           double radius = std::numeric_limits<double>::infinity())
+  {
+    for(std::size_t f : m_reached) {
+      m_distance[f] = std::numeric_limits<double>::infinity();
+      m_predecessor[f] = f;
+      boost::put(m_colour, static_cast<Vertex>(f), boost::two_bit_white);
+    }
+    m_reached.clear();
+    m_settled.clear();
+    m_radius = radius;
+    m_exhausted = true;
+    std::vector<Vertex> starts;
+    for(std::size_t s : sources)
+      if(allowed[s]) {
+        starts.push_back(static_cast<Vertex>(s));
+        m_distance[s] = 0;
+      }
+    if(starts.empty()) return;
+    const Graph& g = m_dual->graph;
+    const boost::filtered_graph<Graph, boost::keep_all, Allowed_vertex> fg(g, boost::keep_all(), Allowed_vertex{&allowed});
+    const Index_map index = boost::get(boost::vertex_index, g);
+    try {
+      boost::dijkstra_shortest_paths_no_init(
+          fg, starts.begin(), starts.end(), boost::make_iterator_property_map(m_predecessor.begin(), index),
+          boost::make_iterator_property_map(m_distance.begin(), index), boost::get(&Dual_edge::length, g), index,
+          std::less<double>(), boost::closed_plus<double>(), 0.0, Recorder{{}, this}, m_colour);
+    } catch(const Radius_reached&) {
+      m_exhausted = false;
+    }
+  }
+
+  /// By face index, +infinity where the last search did not reach.
+  const std::vector<double>& distances() const { return m_distance; }
+  double distance(std::size_t f) const { return m_distance[f]; }
+  /// The faces the last search reached (a finite distance), in the order it found them.
+  const std::vector<std::size_t>& reached() const { return m_reached; }
+  /// The faces whose distance is final, by non-decreasing distance: all within the radius.
+  const std::vector<std::size_t>& settled() const { return m_settled; }
+  /// Whether the last search settled every face it could reach (it did not stop at its radius).
+  bool exhausted() const { return m_exhausted; }
+
+  /// The faces on the shortest path from the nearest source to `target`, source first.
+  std::vector<std::size_t> path_to(std::size_t target) const
+  {
+    std::vector<std::size_t> path = {target};
+    while(m_predecessor[path.back()] != path.back()) path.push_back(m_predecessor[path.back()]);
+    return std::vector<std::size_t>(path.rbegin(), path.rend());
+  }
+
+private:
+  const Dual_graph* m_dual;
+  std::vector<double> m_distance;
+  std::vector<std::size_t> m_predecessor;
+  boost::two_bit_color_map<Index_map> m_colour;
+  std::vector<std::size_t> m_reached, m_settled;
+  double m_radius = std::numeric_limits<double>::infinity();
+  bool m_exhausted = true;
+};
 
 /// Connected components of the faces with `allowed[f]` (all faces when `allowed` is empty),
 /// numbered in order of their smallest face index; other faces get -1. Returns their number.

@@ -61,14 +61,24 @@ inline std::vector<double> interpolated_vertex_signature(const std::vector<std::
       f[a] = s >= 0 ? s : s + 1;
     }
     if(!in_reach) continue;
-    for(int k = 0; k < n; ++k)
-      for(int j = 0; j < n; ++j)
-        for(int i = 0; i < n; ++i) {
-          const int c[3] = {first[0] + i, first[1] + j, first[2] + k};
-          const bool in_grid = c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < grid.size(0) && c[1] < grid.size(1) &&
-                               c[2] < grid.size(2);
-          block[(k * n + j) * n + i] = in_grid ? potential[grid.index(c[0], c[1], c[2])] : 0.0;
+    const bool block_in_grid = first[0] >= 0 && first[1] >= 0 && first[2] >= 0 && first[0] + n <= grid.size(0) &&
+                               first[1] + n <= grid.size(1) && first[2] + n <= grid.size(2);
+    if(block_in_grid) { // most points: rows of the block copied as they lie in the grid
+      for(int k = 0; k < n; ++k)
+        for(int j = 0; j < n; ++j) {
+          const double* row = &potential[grid.index(first[0], first[1] + j, first[2] + k)];
+          std::copy(row, row + n, &block[static_cast<std::size_t>((k * n + j) * n)]);
         }
+    } else {
+      for(int k = 0; k < n; ++k)
+        for(int j = 0; j < n; ++j)
+          for(int i = 0; i < n; ++i) {
+            const int c[3] = {first[0] + i, first[1] + j, first[2] + k};
+            const bool in_grid = c[0] >= 0 && c[1] >= 0 && c[2] >= 0 && c[0] < grid.size(0) && c[1] < grid.size(1) &&
+                                 c[2] < grid.size(2);
+            block[static_cast<std::size_t>((k * n + j) * n + i)] = in_grid ? potential[grid.index(c[0], c[1], c[2])] : 0.0;
+          }
+    }
     for(int k = 0; k < n; ++k)
       for(int j = 0; j < n; ++j)
         for(int i = 0; i < m; ++i)

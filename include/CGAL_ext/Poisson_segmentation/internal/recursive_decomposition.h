@@ -174,25 +174,33 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       candidate[f] = 0;
     }
 
-  std::vector<double> from_core, from_far;
-  std::vector<std::size_t> predecessor;
+  Geodesic_search from_core(d), from_far(d);
+  // The settled faces from the far end (farthest first): the next far face is the first that
+  // may still be one. Faces only stop being candidates between two searches from the core.
+  std::size_t next_far = 0;
   bool core_distances_valid = false;
+  std::vector<char> in_branch(n, 0);
   int parts = 0;
   for(;;) {
     if(!core_distances_valid) {
-      geodesic_distances(d, sources, remaining, from_core, &predecessor);
+      from_core.run(sources, remaining);
       core_distances_valid = true;
+      next_far = from_core.settled().size();
     }
-    std::size_t far = n;
-    for(std::size_t f = 0; f < n; ++f)
-      if(candidate[f] && remaining[f] && std::isfinite(from_core[f]) && (far == n || from_core[f] > from_core[far]))
-        far = f;
-    if(far == n || !(from_core[far] > 0)) break;
+    // The farthest candidate, the smallest face index among equally far ones.
+    const std::vector<std::size_t>& settled = from_core.settled();
+    while(next_far > 0 && !(candidate[settled[next_far - 1]] && remaining[settled[next_far - 1]])) --next_far;
+    if(next_far == 0) break;
+    std::size_t far = settled[next_far - 1];
+    const double far_distance = from_core.distance(far);
+    for(std::size_t i = next_far - 1; i > 0 && from_core.distance(settled[i - 1]) == far_distance; --i)
+      if(candidate[settled[i - 1]] && remaining[settled[i - 1]]) far = (std::min)(far, settled[i - 1]);
+    if(!(far_distance > 0)) break;
 
     Decomposition_step step;
     step.core_face = core;
     step.far_face = far;
-    const std::vector<std::size_t> path = shortest_path_to(predecessor, far);
+    const std::vector<std::size_t> path = from_core.path_to(far);
     std::vector<double> path_signature;
     for(std::size_t f : path) path_signature.push_back(signature[f]);
     const Path_split split = split_path(path_signature);
@@ -209,17 +217,19 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     // The search from f_far can stop past the largest radius needed: a subpath of a shortest
     // path is shortest, so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on the
     // path, up to rounding (hence the slack). The radii themselves are read off this search, so
-    // the result is that of a full search, whatever the order of equal-length paths.
+    // the result is that of a full search, whatever the order of equal-length paths; and every
+    // face within them is among the faces it reached.
     const std::size_t count_peak = path[split.peak_index(Peak_face_rule::COUNT)];
-    const double reach = from_core[far] - (std::min)(from_core[step.peak_face], from_core[count_peak]);
-    geodesic_distances(d, {far}, remaining, from_far, nullptr, reach * (1 + 1e-6) + 1e-12 * from_core[far]);
-    const double radius = from_far[step.peak_face];
+    const double reach = far_distance - (std::min)(from_core.distance(step.peak_face), from_core.distance(count_peak));
+    from_far.run({far}, remaining, reach * (1 + 1e-6) + 1e-12 * far_distance);
+    const double radius = from_far.distance(step.peak_face);
     // A branch given up reaches at least as far as the paper's peak face: with the last-high
     // rule a spike near the tip would otherwise give up a few faces per pass.
-    const double give_up_radius = (std::max)(radius, from_far[count_peak]);
+    const double give_up_radius = (std::max)(radius, from_far.distance(count_peak));
     std::vector<std::size_t> branch;
-    for(std::size_t f = 0; f < n; ++f)
-      if(remaining[f] && !in_core[f] && from_far[f] < radius) branch.push_back(f);
+    for(std::size_t f : from_far.reached())
+      if(!in_core[f] && from_far.distance(f) < radius) branch.push_back(f);
+    std::sort(branch.begin(), branch.end()); // by face index, as sums over it are rounded in that order
     step.part_faces = branch.size();
 
     bool accept = split.w_diff >= p.exit_threshold;
@@ -238,7 +248,6 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     // that part (not in the paper's strategy).
     int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept ? adjacent_part(d, label, far, 2) : 0;
     if(stump_of > 0) {
-      std::vector<char> in_branch(n, 0);
       for(std::size_t f : branch) in_branch[f] = 1;
       double with_part = 0, with_rest = 0;
       for(std::size_t f : branch)
@@ -246,6 +255,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
           if(label[g] == stump_of) with_part += e.shared_edge_length;
           else if(remaining[g] && !in_branch[g]) with_rest += e.shared_edge_length;
         });
+      for(std::size_t f : branch) in_branch[f] = 0;
       if(with_part < p.stump_boundary_ratio * with_rest) stump_of = 0;
     }
     step.cut = accept;
@@ -263,8 +273,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     } else {
       if(p.strategy == Decomposition_strategy::PAPER) break;
       // The branch stays in the main part and offers no further far face.
-      for(std::size_t f = 0; f < n; ++f)
-        if(remaining[f] && from_far[f] < give_up_radius) candidate[f] = 0;
+      for(std::size_t f : from_far.reached())
+        if(from_far.distance(f) < give_up_radius) candidate[f] = 0;
       candidate[far] = 0;
     }
   }
