@@ -39,6 +39,8 @@ if(NOT TARGET CGAL::Eigen3_support)
   message(FATAL_ERROR "Eigen 3 is required (Debian: libeigen3-dev)")
 endif()
 find_package(Boost 1.74 REQUIRED)
+# The voxelization and the signature run on std::thread (the `threads` named parameter).
+find_package(Threads REQUIRED)
 
 # The header-only library.
 add_library(CGAL_ext INTERFACE)
@@ -46,7 +48,7 @@ add_library(CGAL_ext::CGAL_ext ALIAS CGAL_ext)
 target_include_directories(CGAL_ext INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
-target_link_libraries(CGAL_ext INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost)
+target_link_libraries(CGAL_ext INTERFACE CGAL::CGAL CGAL::Eigen3_support Boost::boost Threads::Threads)
 target_compile_features(CGAL_ext INTERFACE cxx_std_17)
 
 # CGAL's sample meshes from Debian's libcgal-demo, unpacked for tests, examples and benchmarks.

@@ -288,6 +288,33 @@ TEST(Segmentation, Deterministic)
   for(int run = 0; run < 3; ++run) EXPECT_EQ(segment(m), first);
 }
 
+TEST(Segmentation, AnyThreadCountGivesTheSameSignatureAndLabels)
+{
+  // Threads split the voxelization by grid columns and the signature by vertices: each range is
+  // computed as one thread would, so the count changes nothing, not even the last bit.
+  Mesh elephant;
+  REQUIRE_SAMPLE_MESH("elephant.off", elephant);
+  const Mesh torso = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5)));
+  for(const Mesh* m : std::vector<const Mesh*>{&elephant, &torso}) {
+    auto signature = [m](int threads) {
+      CGAL_ext::Poisson_signature_statistics s;
+      std::vector<double> w(m->number_of_faces());
+      CGAL_ext::poisson_shape_signature(*m, CGAL::make_property_map(w), P::threads(threads) | P::statistics(&s));
+      EXPECT_EQ(s.threads, static_cast<unsigned>(threads));
+      return w;
+    };
+    const auto one = signature(1);
+    const auto labels = segment(*m, P::threads(1));
+    for(int threads : {2, 3, 8}) {
+      EXPECT_EQ(signature(threads), one) << threads << " threads";
+      EXPECT_EQ(segment(*m, P::threads(threads)), labels) << threads << " threads";
+    }
+  }
+  std::vector<double> w(torso.number_of_faces());
+  EXPECT_THROW(CGAL_ext::poisson_shape_signature(torso, CGAL::make_property_map(w), P::threads(-1)),
+               CGAL_ext::Invalid_input_error);
+}
+
 TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
 {
   std::vector<Mesh> meshes;

@@ -97,6 +97,14 @@ expect "labels dense from 0" test "$(sort -n "$work/gen.seg" | uniq | tr '\n' ' 
 for method in gorelick sdf; do
   check "method $method" 0 "$tool" --method "$method" --seg "$work/gen_$method.seg" --json
 done
+for threads in 1 3; do
+  check "threads $threads" 0 "$tool" --threads "$threads" --json --seg "$work/gen_t$threads.seg" --signature "$work/gen_t$threads.sig"
+  expect "threads $threads in the json" grep -q "\"threads\": $threads," "$work/out"
+done
+expect "any thread count: the same labels" cmp -s "$work/gen_t1.seg" "$work/gen_t3.seg"
+expect "any thread count: the same signature" cmp -s "$work/gen_t1.sig" "$work/gen_t3.sig"
+expect "any thread count: the default's labels" cmp -s "$work/gen.seg" "$work/gen_t1.seg"
+check "bad thread count" 2 "$tool" --threads -1
 check "paper strategy" 0 "$tool" --strategy paper --no-refine --seg "$work/gen_paper.seg"
 check "signature only" 0 "$tool" --signature-only --seg "$work/none.seg" --signature "$work/gen.sig"
 expect "no labels in signature-only mode" test ! -e "$work/none.seg"

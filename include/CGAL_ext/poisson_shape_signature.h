@@ -79,6 +79,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{three quarters of the physical memory (16 GiB where the system does not tell)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{threads}
+///     \cgalParamDescription{threads of the voxelization (by grid columns) and of the signature (by vertices), started with `std::thread`; every count gives the same result}
+///     \cgalParamType{int, at least 0}
+///     \cgalParamDefault{0: every core (`std::thread::hardware_concurrency()`)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{verbose}
 ///     \cgalParamDescription{one line per stage on `std::cerr`, with its time and key numbers (CGAL's own `CGAL::parameters::verbose`)}
 ///     \cgalParamType{bool}

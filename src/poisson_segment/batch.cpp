@@ -22,6 +22,7 @@
 #include <new>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -69,6 +70,7 @@ Options options_for(const Options& o, const std::string& mesh)
   Options one = o;
   one.mesh = mesh;
   one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
+  if(one.threads < 0) one.threads = static_cast<int>((std::max)(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(o.jobs)));
   const std::string base = (fs::path(o.output_dir) / tools::mesh_name(mesh)).string();
   if(o.formats.count("seg")) one.seg_file = base + ".seg";
   if(o.formats.count("ply")) one.ply_file = base + ".ply";

@@ -67,6 +67,8 @@ std::string usage_text()
     "  --refuse-open         refuse an open mesh (by default each hole is closed by a fan of\n"
     "                        triangles from its centre, for the inside test only)\n"
     "  --memory-limit GB     refuse a grid whose solve would need more (default 3/4 of the RAM)\n"
+    "  --threads N           threads of the voxelization and the signature, 0: every core (default 0;\n"
+    "                        in batch mode the cores divided by --jobs); any N gives the same labels\n"
     "  --check               also count self-intersecting face pairs (PMP::self_intersections)\n"
     "  --json                print one JSON object with counts and stage times on stdout\n"
     "  --verbose             report each stage on stderr with its time and key numbers\n"
@@ -228,6 +230,8 @@ Options parse(int argc, char** argv)
       o.resume = true;
     } else if(a == "--jobs") {
       o.jobs = parse_number<int>(a, value(), 1, 1024);
+    } else if(a == "--threads") {
+      o.threads = parse_number<int>(a, value(), 0, 1024);
     } else if(!a.empty() && a[0] == '-') {
       throw Usage_error("unknown option " + a);
     } else {
@@ -279,7 +283,7 @@ std::string message_with_flag(const std::exception& e)
       {"solver_tolerance", "--tolerance"},     {"exit_threshold", "--exit-threshold"},
       {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
       {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"},
-      {"core_region_slack", "--core-region-slack"}};
+      {"core_region_slack", "--core-region-slack"}, {"threads", "--threads"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

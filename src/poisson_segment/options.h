@@ -59,6 +59,7 @@ struct Options
   std::string output_dir, summary_file;
   std::set<std::string> formats = {"seg"};
   int jobs = 1;
+  int threads = -1; // -1: the default (every core; in batch mode the cores shared by the jobs)
   double timeout = 0; // seconds per mesh, 0: none
   bool resume = false;
 };

@@ -35,6 +35,7 @@ struct Parameters
   std::optional<bool> principal_frame, interpolated_signature;
   bool close_holes = CGAL_ext::defaults::close_holes;
   std::optional<double> memory_limit;
+  int threads = CGAL_ext::defaults::threads;
   std::string segmentation_method = "recursive_poisson";
   std::string decomposition_strategy = "all_branches";
   std::optional<double> exit_threshold;
@@ -84,7 +85,7 @@ auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_stati
          P::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
          P::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
          P::close_holes(p.close_holes) | P::memory_limit(p.memory_limit.value_or(D::memory_limit())) |
-         P::verbose(p.verbose) | P::statistics(statistics);
+         P::threads(p.threads) | P::verbose(p.verbose) | P::statistics(statistics);
 }
 
 // Vertices (n, 3) of any real type and faces (m, 3) of any integer type, or a sequence of
@@ -158,6 +159,7 @@ py::dict signature_statistics(const CGAL_ext::Poisson_signature_statistics& s)
   d["border_edges"] = s.border_edges;
   d["zero_signature_faces"] = s.zero_signature_faces;
   d["estimated_bytes"] = s.estimated_bytes;
+  d["threads"] = s.threads;
   d["seconds_voxelize"] = s.seconds_voxelize;
   d["seconds_solve"] = s.seconds_solve;
   d["seconds_signature"] = s.seconds_signature;
@@ -315,6 +317,7 @@ Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
     else if(key == "interpolated_signature") as(p.interpolated_signature);
     else if(key == "close_holes") as(p.close_holes);
     else if(key == "memory_limit") as(p.memory_limit);
+    else if(key == "threads") as(p.threads);
     else if(key == "decomposition_strategy") as(p.decomposition_strategy);
     else if(key == "verbose") as(p.verbose);
     else if(segmentation && key == "segmentation_method") as(p.segmentation_method);
@@ -361,7 +364,7 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "per face). parameters: the library's named parameters with its defaults (voxel_resolution=64,\n"
       "voxelizer='aabb'|'zbuffer'|'side_of_mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
       "solver_tolerance, signature_ring, principal_frame, interpolated_signature, close_holes,\n"
-      "memory_limit (bytes), segmentation_method='recursive_poisson'|'gorelick',\n"
+      "memory_limit (bytes), threads (0: every core), segmentation_method='recursive_poisson'|'gorelick',\n"
       "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, part_exit_threshold,\n"
       "core_region_slack, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
       "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"

@@ -56,6 +56,15 @@ def test_the_tools_labels_and_signature_on_the_elephant(tmp_path):
     np.testing.assert_array_equal(ps.segment(v, f, max_depth=1), np.loadtxt(tmp_path / "d1.seg", dtype=np.int64))
 
 
+def test_any_thread_count_gives_the_same_labels(torso):
+    path, expected = torso
+    v, f = ps.read(str(path))
+    for threads in (1, 2, 5):
+        labels, stats = ps.segment(v, f, threads=threads, return_statistics=True)
+        assert stats["signature"]["threads"] == threads
+        np.testing.assert_array_equal(labels, expected)
+
+
 def test_any_numeric_dtype_and_plain_lists(torso):
     v, f = ps.read(str(torso[0]))
     reference = ps.segment(v, f)

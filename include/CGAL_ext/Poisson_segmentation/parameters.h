@@ -126,6 +126,7 @@ enum max_depth_t { max_depth };
 enum core_region_slack_t { core_region_slack };
 enum part_exit_threshold_t { part_exit_threshold };
 enum segmentation_hierarchy_t { segmentation_hierarchy };
+enum threads_t { threads };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -200,6 +201,7 @@ CGAL_EXT_NAMED_PARAMETER(max_depth)
 CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
 CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
+CGAL_EXT_NAMED_PARAMETER(threads)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -292,6 +294,8 @@ constexpr bool refinement_edge_length_weighting = false;
 /// Gorelick et al.'s threshold: 60% of the maximum signature (paper Fig. 7).
 constexpr double gorelick_fraction = 0.6;
 constexpr bool verbose = false;
+/// Threads of the stages that run in parallel: 0 for every core.
+constexpr int threads = 0;
 /// Bytes the solve may use: three quarters of the physical memory where the system tells it,
 /// else 16 GiB.
 inline double memory_limit()

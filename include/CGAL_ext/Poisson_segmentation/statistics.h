@@ -26,6 +26,7 @@ struct Poisson_signature_statistics
   std::size_t border_edges = 0;        ///< edges with a face on one side only
   std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
   double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
+  unsigned threads = 1;                ///< threads the voxelization and the signature ran on
 };
 
 /// One pass of the decomposition loop (paper Table 1), for logs and the examples.

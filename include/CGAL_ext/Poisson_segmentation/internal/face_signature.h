@@ -6,6 +6,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 
 #include <algorithm>
 #include <array>
@@ -38,13 +39,14 @@ inline std::vector<double> vertex_signature(const std::vector<std::array<double,
 /// so they are interpolated axis by axis over one block of (2 ring + 3)^3 voxels.
 inline std::vector<double> interpolated_vertex_signature(const std::vector<std::array<double, 3>>& points,
                                                          const Voxel_grid& grid, const std::vector<double>& potential,
-                                                         int ring)
+                                                         int ring, unsigned threads = 1)
 {
   const int n = 2 * ring + 3, m = n - 1; // voxels and samples per axis
+  std::vector<double> result(points.size(), 0.0);
+  for_each_range(points.size(), threads, 5000, [&](std::size_t begin, std::size_t end, std::size_t) {
   std::vector<double> block(static_cast<std::size_t>(n) * n * n), along_x(static_cast<std::size_t>(n) * n * m),
       along_xy(static_cast<std::size_t>(n) * m * m);
-  std::vector<double> result(points.size(), 0.0);
-  for(std::size_t v = 0; v < points.size(); ++v) {
+  for(std::size_t v = begin; v < end; ++v) {
     int first[3];
     double f[3];
     bool in_reach = true;
@@ -96,6 +98,7 @@ inline std::vector<double> interpolated_vertex_signature(const std::vector<std::
           best = (std::max)(best, (1 - f[2]) * along_xy[(k * m + j) * m + i] + f[2] * along_xy[((k + 1) * m + j) * m + i]);
     result[v] = best;
   }
+  });
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
 #include <CGAL_ext/Poisson_segmentation/internal/memory_estimate.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 #include <CGAL_ext/Poisson_segmentation/internal/principal_frame.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
@@ -54,10 +55,15 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
       choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
   const bool interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
                                              defaults::interpolated_signature_for(strategy));
+  const int requested_threads = choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
 
   const Stage_reporter report(choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose));
   if(ring < 0)
     throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring), "signature_ring");
+  if(requested_threads < 0)
+    throw Invalid_input_error("the number of threads must be at least 0, got " + std::to_string(requested_threads),
+                              "threads");
+  const unsigned threads = thread_count(requested_threads);
   if(!(tolerance > 0 && tolerance < 1))
     throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(tolerance),
                               "solver_tolerance");
@@ -80,7 +86,8 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
                  "a grid of " + d.to_string() + " voxels");
   }
   r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, resolution, max_voxels);
-  voxelize_with(method, tm, r.geometry, r.grid, np);
+  voxelize_with(method, tm, r.geometry, r.grid, np, threads);
+  r.statistics.threads = threads;
   r.statistics.seconds_voxelize = seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);
@@ -109,7 +116,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
 
   start = std::chrono::steady_clock::now();
   const std::vector<double> vertex_values =
-      interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring)
+      interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring, threads)
                    : vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring);
   r.face_signature = face_signature(r.geometry, vertex_values);
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();

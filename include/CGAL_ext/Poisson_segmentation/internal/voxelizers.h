@@ -7,6 +7,7 @@
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/internal/aabb_tree.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -138,7 +139,7 @@ template <typename Primitive>
 struct Column_traversal
 {
   std::vector<typename Primitive::Id>* hits;
-  bool go_further() const { return true; }
+  constexpr bool go_further() const { return true; }
   void intersection(const Column_query&, const Primitive& primitive) const { hits->push_back(primitive.id()); }
   template <typename Node>
   bool do_intersect(const Column_query& q, const Node& node) const
@@ -170,7 +171,7 @@ inline bool has_centre_within(const Voxel_grid& grid, int axis, double lo, doubl
 /// crossings do not sum to 0 crosses an open surface: its last crossing is ignored.
 inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
                                    const std::vector<std::array<std::size_t, 3>>& triangles,
-                                   Voxel_grid& grid)
+                                   Voxel_grid& grid, unsigned threads = 1)
 {
   using K = Voxelizer_kernel;
   using Triangle_list = std::vector<K::Triangle_3>;
@@ -178,34 +179,42 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
   using Tree = CGAL::AABB_tree<AABB_traits<K, Primitive>>;
 
   const int axis = 0;
+  const std::vector<Projected_triangle> projected = concatenate_ranges<Projected_triangle>(
+      triangles.size(), threads, 20000, [&](std::size_t begin, std::size_t end, std::vector<Projected_triangle>& out) {
+        for(std::size_t i = begin; i < end; ++i) {
+          Projected_triangle pt(geometry, triangles[i], axis);
+          if(pt.degenerate) continue; // parallel to the rays: never crossed, only touched
+          if(!has_centre_within(grid, 1, (std::min)({pt.u[0], pt.u[1], pt.u[2]}), (std::max)({pt.u[0], pt.u[1], pt.u[2]})) ||
+             !has_centre_within(grid, 2, (std::min)({pt.v[0], pt.v[1], pt.v[2]}), (std::max)({pt.v[0], pt.v[1], pt.v[2]})))
+            continue;
+          out.push_back(pt);
+        }
+      });
   Triangle_list tree_triangles;
-  std::vector<Projected_triangle> projected;
-  for(const auto& t : triangles) {
-    Projected_triangle pt(geometry, t, axis);
-    if(pt.degenerate) continue; // parallel to the rays: never crossed, only touched
-    if(!has_centre_within(grid, 1, (std::min)({pt.u[0], pt.u[1], pt.u[2]}), (std::max)({pt.u[0], pt.u[1], pt.u[2]})) ||
-       !has_centre_within(grid, 2, (std::min)({pt.v[0], pt.v[1], pt.v[2]}), (std::max)({pt.v[0], pt.v[1], pt.v[2]})))
-      continue;
+  tree_triangles.reserve(projected.size());
+  for(const Projected_triangle& pt : projected) {
     const auto& p = geometry.points;
+    const auto& t = pt.vertices;
     tree_triangles.emplace_back(K::Point_3(p[t[0]][0], p[t[0]][1], p[t[0]][2]),
                                 K::Point_3(p[t[1]][0], p[t[1]][1], p[t[1]][2]),
                                 K::Point_3(p[t[2]][0], p[t[2]][1], p[t[2]][2]));
-    projected.push_back(pt);
   }
   std::fill(grid.inside_flags().begin(), grid.inside_flags().end(), 0);
   if(tree_triangles.empty()) return;
-  const Tree tree(tree_triangles.begin(), tree_triangles.end());
+  Tree tree(tree_triangles.begin(), tree_triangles.end());
+  tree.build(); // now, not lazily under a lock by the first query of each thread
 
   const int nx = grid.size(0), ny = grid.size(1), nz = grid.size(2);
-  std::vector<Triangle_list::const_iterator> hit_primitives;
-  Column_traversal<Primitive> traversal{&hit_primitives};
-  std::vector<std::pair<double, std::size_t>> crossings; // depth, triangle
   // Interpolated depths are inexact: a voxel centre this close to one is decided exactly.
   const double tie = 1e-6 * grid.voxel_size();
-  for(int k = 0; k < nz; ++k) {
-    const double z = grid.centre(2, k);
-    for(int j = 0; j < ny; ++j) {
-      const double y = grid.centre(1, j);
+  // Columns are independent and write their own voxels.
+  for_each_range(static_cast<std::size_t>(ny) * nz, threads, 64, [&](std::size_t begin, std::size_t end, std::size_t) {
+    std::vector<Triangle_list::const_iterator> hit_primitives;
+    Column_traversal<Primitive> traversal{&hit_primitives};
+    std::vector<std::pair<double, std::size_t>> crossings; // depth, triangle
+    for(std::size_t column = begin; column < end; ++column) {
+      const int j = static_cast<int>(column % static_cast<std::size_t>(ny)), k = static_cast<int>(column / static_cast<std::size_t>(ny));
+      const double y = grid.centre(1, j), z = grid.centre(2, k);
       hit_primitives.clear();
       crossings.clear();
       tree.traversal(Column_query{y, z}, traversal);
@@ -231,7 +240,7 @@ inline void voxelize_by_ray_parity(const Mesh_geometry& geometry,
         if(winding != 0 && c < counted) grid.set_inside(grid.index(i, j, k), true);
       }
     }
-  }
+  });
 }
 
 /// The paper's voxelizer (Karabassi et al. 1999, paper Eq. 5): depth buffers along x, y and z
@@ -319,11 +328,11 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, const Mesh_geomet
 // Marks the inside voxels of `grid` with the chosen method.
 template <typename TriangleMesh, typename NamedParameters>
 void voxelize_with(Voxelizer method, const TriangleMesh& tm, const Mesh_geometry& geometry, Voxel_grid& grid,
-                   const NamedParameters& np)
+                   const NamedParameters& np, unsigned threads = 1)
 {
   switch(method) {
   case Voxelizer::AABB_RAY_PARITY:
-    voxelize_by_ray_parity(geometry, geometry.closed_triangles(), grid);
+    voxelize_by_ray_parity(geometry, geometry.closed_triangles(), grid, threads);
     break;
   case Voxelizer::Z_BUFFER:
     voxelize_by_z_buffer(geometry, geometry.closed_triangles(), grid);

@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stages that split their work into independent ranges, one per thread (std::thread): each
+// range's result is what one thread would compute, so labels do not depend on the count.
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_PARALLEL_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_PARALLEL_H
+
+#include <algorithm>
+#include <cstddef>
+#include <exception>
+#include <thread>
+#include <vector>
+
+namespace CGAL_ext {
+namespace internal {
+
+/// The threads to use for `requested` (the `threads` named parameter): every core for 0.
+inline unsigned thread_count(int requested)
+{
+  if(requested > 0) return static_cast<unsigned>(requested);
+  return (std::max)(1u, std::thread::hardware_concurrency());
+}
+
+// At most `threads` ranges of [0, n), none shorter than `min_range`, at least one.
+inline std::size_t range_count(std::size_t n, unsigned threads, std::size_t min_range)
+{
+  const std::size_t longest = n / (min_range > 0 ? min_range : 1);
+  return (std::max)(std::size_t(1), (std::min)(static_cast<std::size_t>(threads), longest));
+}
+
+/// Calls `work(begin, end, range)` on consecutive ranges of [0, n), at most `threads` of them
+/// and none shorter than `min_range` (starting a thread costs tens of microseconds), the first
+/// on the calling thread, and returns when all are done. The first exception is rethrown here.
+template <typename Work>
+void for_each_range(std::size_t n, unsigned threads, std::size_t min_range, const Work& work)
+{
+  const std::size_t ranges = range_count(n, threads, min_range);
+  if(ranges == 1) {
+    work(std::size_t(0), n, std::size_t(0));
+    return;
+  }
+  std::vector<std::exception_ptr> failure(ranges);
+  auto run = [&](std::size_t r) {
+    try {
+      work(n * r / ranges, n * (r + 1) / ranges, r);
+    } catch(...) {
+      failure[r] = std::current_exception();
+    }
+  };
+  std::vector<std::thread> helpers;
+  helpers.reserve(ranges - 1);
+  for(std::size_t r = 1; r < ranges; ++r) helpers.emplace_back(run, r);
+  run(0);
+  for(std::thread& t : helpers) t.join();
+  for(const std::exception_ptr& e : failure)
+    if(e) std::rethrow_exception(e);
+}
+
+/// Results made range by range (`make(begin, end, out)` appends those of [begin, end) to out),
+/// concatenated in the order of the ranges: the same sequence as one pass over [0, n).
+template <typename T, typename Make>
+std::vector<T> concatenate_ranges(std::size_t n, unsigned threads, std::size_t min_range, const Make& make)
+{
+  const std::size_t ranges = range_count(n, threads, min_range);
+  std::vector<std::vector<T>> parts(ranges);
+  for_each_range(n, static_cast<unsigned>(ranges), min_range,
+                 [&](std::size_t begin, std::size_t end, std::size_t r) { make(begin, end, parts[r]); });
+  if(ranges == 1) return std::move(parts[0]);
+  std::size_t total = 0;
+  for(const auto& p : parts) total += p.size();
+  std::vector<T> all;
+  all.reserve(total);
+  for(auto& p : parts) all.insert(all.end(), p.begin(), p.end());
+  return all;
+}
+
+} // namespace internal
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_PARALLEL_H
