@@ -9,8 +9,8 @@
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/statistics.h>
 
-#include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -125,23 +125,21 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   const double avg_cost = edge_count ? cost_sum / edge_count : 0;
   const double avg_length = edge_count ? length_sum / edge_count : 1;
 
-  struct Edge_properties
+  // The flow network: each band edge both ways, then the terminals' edges. Arcs 2k and 2k + 1
+  // are each other's reverse.
+  struct Arc
   {
-    double capacity = 0, residual = 0;
-    boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>::edge_descriptor reverse;
+    std::size_t from, to;
+    double capacity;
   };
-  using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, boost::no_property, Edge_properties>;
+  std::vector<Arc> arcs;
+  auto add_pair = [&arcs](std::size_t a, std::size_t b, double capacity) {
+    arcs.push_back({a, b, capacity});
+    arcs.push_back({b, a, capacity});
+  };
   const std::size_t source = faces.size(), sink = faces.size() + 1;
-  Graph g(faces.size() + 2);
-  auto add_pair = [&g](std::size_t a, std::size_t b, double capacity) {
-    const auto ab = boost::add_edge(a, b, g).first;
-    const auto ba = boost::add_edge(b, a, g).first;
-    g[ab].capacity = capacity;
-    g[ba].capacity = capacity;
-    g[ab].reverse = ba;
-    g[ba].reverse = ab;
-  };
   const double infinite = 1e30;
+  bool source_rim = false, sink_rim = false;
   for(std::size_t i = 0; i < faces.size(); ++i) {
     const std::size_t f = faces[i];
     bool rim_part = false, rim_main = false;
@@ -159,26 +157,46 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
     });
     if(rim_part) add_pair(source, i, infinite);
     if(rim_main) add_pair(i, sink, infinite);
+    source_rim |= rim_part;
+    sink_rim |= rim_main;
   }
   // A side without a rim (a part no wider than the band) is anchored by its deepest band face.
   auto anchor = [&](int side, std::size_t terminal) {
-    bool has_rim = false;
-    for(auto e : boost::make_iterator_range(boost::out_edges(terminal, g))) has_rim |= g[e].capacity >= infinite;
-    if(has_rim) return;
     std::size_t best = faces.size();
     for(std::size_t i = 0; i < faces.size(); ++i)
       if(label[faces[i]] == side && (best == faces.size() || distance[faces[i]] > distance[faces[best]])) best = i;
     if(best < faces.size()) add_pair(terminal, best, infinite);
   };
-  anchor(part, source);
-  anchor(0, sink);
+  if(!source_rim) anchor(part, source);
+  if(!sink_rim) anchor(0, sink);
 
-  std::vector<boost::default_color_type> colour(boost::num_vertices(g));
+  // As a compressed sparse row graph: arcs grouped by tail, each tail's in the order made (the
+  // order of an adjacency list's out-edges, so the cut is the same), one allocation per array.
+  using Network = boost::compressed_sparse_row_graph<boost::directedS>;
+  using Arc_descriptor = boost::graph_traits<Network>::edge_descriptor;
+  const std::size_t vertices = faces.size() + 2;
+  std::vector<std::size_t> first_arc(vertices + 1, 0), position(arcs.size());
+  for(const Arc& arc : arcs) ++first_arc[arc.from + 1];
+  for(std::size_t v = 0; v < vertices; ++v) first_arc[v + 1] += first_arc[v];
+  std::vector<std::pair<std::size_t, std::size_t>> ends(arcs.size());
+  std::vector<double> capacity(arcs.size()), residual(arcs.size());
+  for(std::size_t k = 0; k < arcs.size(); ++k) {
+    position[k] = first_arc[arcs[k].from]++;
+    ends[position[k]] = {arcs[k].from, arcs[k].to};
+    capacity[position[k]] = arcs[k].capacity;
+  }
+  std::vector<Arc_descriptor> reverse(arcs.size());
+  for(std::size_t k = 0; k < arcs.size(); ++k) reverse[position[k]] = Arc_descriptor(arcs[k ^ 1].from, position[k ^ 1]);
+  const Network g(boost::edges_are_sorted, ends.begin(), ends.end(), vertices);
+
+  std::vector<boost::default_color_type> colour(vertices);
   const auto index = boost::get(boost::vertex_index, g);
+  const auto arc_index = boost::get(boost::edge_index, g);
   report.flow = boost::boykov_kolmogorov_max_flow(
-      g, boost::get(&Edge_properties::capacity, g), boost::get(&Edge_properties::residual, g),
-      boost::get(&Edge_properties::reverse, g), boost::make_iterator_property_map(colour.begin(), index), index, source,
-      sink);
+      g, boost::make_iterator_property_map(capacity.begin(), arc_index),
+      boost::make_iterator_property_map(residual.begin(), arc_index),
+      boost::make_iterator_property_map(reverse.begin(), arc_index),
+      boost::make_iterator_property_map(colour.begin(), index), index, source, sink);
   // Black: the source's side of the minimum cut.
   const auto source_colour = colour[source];
   for(std::size_t i = 0; i < faces.size(); ++i) {
