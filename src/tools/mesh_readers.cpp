@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 
 #include <tools/mesh_readers.h>
+#include <tools/ply_reader.h>
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
-#include <CGAL/IO/PLY.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/IO/io.h>
 
@@ -119,89 +119,6 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size)
       return "an unknown PLY header line '" + line.substr(0, 40) + "'";
   }
   return "a PLY header without end_header";
-}
-
-std::string ply_list_problem(std::istream& is)
-{
-  // The layout, from a header that ply_header_problem accepted.
-  struct Property
-  {
-    int count_size = 0; // of a list's count, 0 for a scalar
-    int size = 0;       // of the scalar, or of a list's item
-  };
-  struct Element
-  {
-    std::uintmax_t rows = 0;
-    std::vector<Property> properties;
-  };
-  auto type_size = [](const std::string& t) {
-    if(t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
-    if(t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
-    if(t == "double" || t == "float64") return 8;
-    return 4;
-  };
-  std::vector<Element> elements;
-  std::string line, format;
-  while(std::getline(is, line)) {
-    std::istringstream words(line);
-    std::string keyword, a, b, c;
-    words >> keyword >> a >> b >> c;
-    if(keyword == "end_header") break; // where ply_header_problem ends it too
-    if(keyword == "format") format = a;
-    else if(keyword == "element") {
-      std::uintmax_t rows = 0;
-      if(std::from_chars(b.data(), b.data() + b.size(), rows).ec != std::errc()) return "a malformed PLY element line";
-      elements.push_back({rows, {}});
-    }
-    else if(keyword == "property" && !elements.empty())
-      elements.back().properties.push_back(a == "list" ? Property{type_size(b), type_size(c)} : Property{0, type_size(a)});
-  }
-  const std::string data((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
-  const std::string too_long = "a PLY list longer than the rest of the file (truncated or corrupt)";
-  std::size_t at = 0;
-  if(format == "ascii") {
-    // Every item takes at least two characters ("7 "); only the counts need reading.
-    auto token = [&](std::string_view& t) {
-      while(at < data.size() && std::isspace(static_cast<unsigned char>(data[at]))) ++at;
-      const std::size_t begin = at;
-      while(at < data.size() && !std::isspace(static_cast<unsigned char>(data[at]))) ++at;
-      t = std::string_view(data).substr(begin, at - begin);
-      return !t.empty();
-    };
-    std::string_view t;
-    for(const Element& e : elements)
-      for(std::uintmax_t row = 0; row < e.rows; ++row)
-        for(const Property& p : e.properties) {
-          if(!token(t)) return ""; // short: CGAL says so
-          if(p.count_size == 0) continue;
-          std::uintmax_t count = 0;
-          if(std::from_chars(t.data(), t.data() + t.size(), count).ec != std::errc()) return "";
-          if(count > (data.size() - at) / 2) return too_long;
-          for(std::uintmax_t k = 0; k < count; ++k)
-            if(!token(t)) return "";
-        }
-    return "";
-  }
-  const bool big_endian = format == "binary_big_endian";
-  for(const Element& e : elements)
-    for(std::uintmax_t row = 0; row < e.rows; ++row)
-      for(const Property& p : e.properties) {
-        if(p.count_size == 0) {
-          at += static_cast<std::size_t>(p.size);
-          continue;
-        }
-        if(at + static_cast<std::size_t>(p.count_size) > data.size()) return "";
-        std::uintmax_t count = 0;
-        for(int k = 0; k < p.count_size; ++k) {
-          const unsigned char byte = static_cast<unsigned char>(data[at + static_cast<std::size_t>(big_endian ? k : p.count_size - 1 - k)]);
-          count = count << 8 | byte;
-        }
-        at += static_cast<std::size_t>(p.count_size);
-        // A signed count's high bit makes it huge here, which is what CGAL would allocate too.
-        if(count > (data.size() - at) / static_cast<std::size_t>(p.size)) return too_long;
-        at += static_cast<std::size_t>(count * static_cast<std::uintmax_t>(p.size));
-      }
-  return "";
 }
 
 namespace {
@@ -385,9 +302,10 @@ std::string read_polygon_soup(std::istream& is, const std::string& format, std::
     if(const std::string problem = ply_header_problem(is, size); !problem.empty()) return problem;
     is.clear();
     is.seekg(0);
-    if(const std::string problem = ply_list_problem(is); !problem.empty()) return problem;
-    is.clear();
-    is.seekg(0);
+    std::string buffer(static_cast<std::size_t>(size), '\0');
+    is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
+    buffer.resize(static_cast<std::size_t>(is.gcount()));
+    return read_ply(buffer, points, polygons);
   }
   if(format == "off") {
     const std::string problem = read_ascii_off(is, points, polygons, size);
@@ -401,8 +319,7 @@ std::string read_polygon_soup(std::istream& is, const std::string& format, std::
     Silenced_cerr quiet;
     const auto np = CGAL::parameters::verbose(false);
     CGAL::IO::set_mode(is, format == "obj" ? CGAL::IO::ASCII : CGAL::IO::BINARY);
-    if(format == "ply") read = CGAL::IO::read_PLY(is, points, polygons, np);
-    else if(format == "stl") read = CGAL::IO::read_STL(is, points, polygons, np);
+    if(format == "stl") read = CGAL::IO::read_STL(is, points, polygons, np);
     else if(format == "off") read = CGAL::IO::read_OFF(is, points, polygons, np);
     else read = CGAL::IO::read_OBJ(is, points, polygons, np);
   } catch(const std::exception&) {

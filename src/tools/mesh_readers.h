@@ -17,19 +17,14 @@ namespace tools {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 
-/// An empty string when the PLY header in `is` is well formed enough for CGAL's reader and
-/// its element counts fit in `size` bytes (every element takes at least 2), else the reason.
-/// CGAL 5.5's PLY reader indexes past its element list on a `property` line that comes before
-/// any `element` line, dereferences null on vertex coordinates that are not float or double
-/// (both found by the fuzzer), and allocates what the header announces before reading, so such
-/// headers never reach it. Reads the header only; the caller rewinds the stream.
+/// An empty string when the PLY header in `is` is well formed and its element counts fit in
+/// `size` bytes (every element takes at least 2), else the reason. The rules were made for
+/// CGAL 5.5's PLY reader, which indexes past its element list on a `property` line before any
+/// `element` line, dereferences null on vertex coordinates that are not float or double (both
+/// found by the fuzzer) and allocates what the header announces; `read_ply()` replaced it and
+/// keeps them, so that a file refused before is refused with the same reason. Reads the header
+/// only; the caller rewinds the stream.
 std::string ply_header_problem(std::istream& is, std::uintmax_t size);
-
-/// Why the data of a PLY whose header `ply_header_problem` accepted cannot be read safely, or "":
-/// a list (a face's vertex indices) whose count needs more bytes than the file has left, which
-/// CGAL 5.5 would allocate before it found the file short (found by the fuzzer: 8.6 GB for a
-/// file of 1 KB). Scans the stream from its start; O(file).
-std::string ply_list_problem(std::istream& is);
 
 /// Reads an ASCII OFF file ([ST][C][N][4]OFF, comments, colours and normals ignored) into a
 /// polygon soup; returns the reason on malformed input, "binary" for OFF BINARY (left to CGAL).
@@ -41,7 +36,8 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
 
 /// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
 /// opened in binary mode, into `points` and `polygons`; returns "" or the reason. ASCII OFF is
-/// read by `read_ascii_off()`, PLY headers are checked first, the rest is CGAL's readers.
+/// read by `read_ascii_off()`, PLY by `read_ply()` once `ply_header_problem()` accepts its
+/// header, the rest by CGAL's readers.
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons);
 

@@ -133,6 +133,7 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
     double capacity;
   };
   std::vector<Arc> arcs;
+  arcs.reserve(7 * faces.size() + 4); // on a manifold: 3/2 band edges and 2 rim edges per face, both ways
   auto add_pair = [&arcs](std::size_t a, std::size_t b, double capacity) {
     arcs.push_back({a, b, capacity});
     arcs.push_back({b, a, capacity});
@@ -187,7 +188,7 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   }
   std::vector<Arc_descriptor> reverse(arcs.size());
   for(std::size_t k = 0; k < arcs.size(); ++k) reverse[position[k]] = Arc_descriptor(arcs[k ^ 1].from, position[k ^ 1]);
-  const Network g(boost::edges_are_sorted, ends.begin(), ends.end(), vertices);
+  const Network g(boost::edges_are_sorted, ends.begin(), ends.end(), vertices, arcs.size());
 
   std::vector<boost::default_color_type> colour(vertices);
   const auto index = boost::get(boost::vertex_index, g);

@@ -117,6 +117,8 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
 
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;
+  ends.reserve(3 * n); // a closed triangle mesh's: allocated once
+  props.reserve(3 * n);
   for(auto f : faces(tm)) {
     const std::size_t fi = static_cast<std::size_t>(get(fim, f));
     for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {

@@ -120,8 +120,15 @@ inline void restrict_dual_graph(const Dual_graph& d, const std::vector<std::size
   sub.centroid.resize(m);
   sub.normal.resize(m);
   sub.area.resize(m);
+  // Counted first, so that the edge lists are allocated once at their size: at this stage they
+  // set the peak memory.
+  std::size_t edges = 0;
+  for(std::size_t f : faces)
+    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge&) { edges += local_face[h] != none; });
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;
+  ends.reserve(edges);
+  props.reserve(edges);
   for(std::size_t i = 0; i < m; ++i) {
     const std::size_t f = faces[i];
     sub.centroid[i] = d.centroid[f];
@@ -133,7 +140,7 @@ inline void restrict_dual_graph(const Dual_graph& d, const std::vector<std::size
       props.push_back(e);
     });
   }
-  sub.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m);
+  sub.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m, edges);
   for(std::size_t f : faces) local_face[f] = none;
 }
 
