@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The tools' readers: the same polygon soup from a mesh written in each encoding, CGAL's
+// readers as the reference, and malformed files refused with their reason.
+
+#include <tools/mesh_readers.h>
+
+#include <CGAL/IO/PLY.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using Soup_points = std::vector<tools::Point>;
+using Soup_faces = std::vector<std::vector<std::size_t>>;
+
+std::string read(const std::string& bytes, const std::string& format, Soup_points& points, Soup_faces& faces)
+{
+  std::istringstream is(bytes);
+  return tools::read_polygon_soup(is, format, bytes.size(), points, faces);
+}
+
+// A tetrahedron and a quad on its side, with coordinates that are not floats exactly.
+const std::vector<std::array<double, 3>> corners = {{0.1, 0.2, 0.3}, {1.7, 0, 0}, {0, 1.3, -0.25}, {0, 0, 1e-3}, {2, 2, 2}};
+const std::vector<std::vector<int>> polygons = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}, {1, 4, 2, 3}};
+
+// PLY with extra properties and elements that a reader must read past.
+std::string ply(const std::string& format)
+{
+  std::ostringstream h;
+  h << "ply\nformat " << format << " 1.0\ncomment test\nelement vertex " << corners.size()
+    << "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\nproperty double quality\n"
+    << "element face " << polygons.size() << "\nproperty list uchar int vertex_indices\nproperty short flags\n"
+    << "element edge 1\nproperty int vertex1\nproperty int vertex2\nend_header\n";
+  std::string s = h.str();
+  const bool ascii = format == "ascii", big = format == "binary_big_endian";
+  auto put = [&](const void* p, std::size_t n) {
+    const char* c = static_cast<const char*>(p);
+    for(std::size_t i = 0; i < n; ++i) s += c[big ? n - 1 - i : i]; // this host is little-endian
+  };
+  std::ostringstream a;
+  a.precision(9);
+  for(const auto& c : corners) {
+    for(double x : c) {
+      const float f = static_cast<float>(x);
+      if(ascii) a << x << ' ';
+      else put(&f, 4);
+    }
+    const unsigned char red = 200;
+    const double quality = -1.5;
+    if(ascii) a << 200 << ' ' << quality << '\n';
+    else {
+      put(&red, 1);
+      put(&quality, 8);
+    }
+  }
+  for(const auto& p : polygons) {
+    const unsigned char n = static_cast<unsigned char>(p.size());
+    const std::int16_t flags = -7;
+    if(ascii) a << int(n);
+    else put(&n, 1);
+    for(int v : p) {
+      if(ascii) a << ' ' << v;
+      else put(&v, 4);
+    }
+    if(ascii) a << ' ' << flags << '\n';
+    else put(&flags, 2);
+  }
+  const std::int32_t edge[2] = {0, 1};
+  if(ascii) a << "0 1\n";
+  else {
+    put(&edge[0], 4);
+    put(&edge[1], 4);
+  }
+  return s + (ascii ? a.str() : std::string());
+}
+
+} // namespace
+
+TEST(Readers, PlyInEveryEncodingGivesTheSoupCgalReads)
+{
+  const std::uint16_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  if(first != 1) GTEST_SKIP() << "the test writes little-endian data";
+  for(const std::string format : {"ascii", "binary_little_endian", "binary_big_endian"}) {
+    const std::string bytes = ply(format);
+    Soup_points points;
+    Soup_faces faces;
+    ASSERT_EQ(read(bytes, "ply", points, faces), "") << format;
+    ASSERT_EQ(points.size(), corners.size()) << format;
+    ASSERT_EQ(faces.size(), polygons.size()) << format;
+    for(std::size_t f = 0; f < faces.size(); ++f)
+      EXPECT_EQ(faces[f], std::vector<std::size_t>(polygons[f].begin(), polygons[f].end())) << format;
+    for(std::size_t v = 0; v < points.size(); ++v)
+      for(int a = 0; a < 3; ++a) EXPECT_EQ(points[v][a], double(float(corners[v][a]))) << format; // read as float
+    // CGAL's reader, which ours replaced, reads the same points and faces.
+    std::istringstream is(bytes);
+    CGAL::IO::set_mode(is, CGAL::IO::BINARY);
+    Soup_points cgal_points;
+    Soup_faces cgal_faces;
+    ASSERT_TRUE(CGAL::IO::read_PLY(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false))) << format;
+    EXPECT_EQ(cgal_points, points) << format;
+    EXPECT_EQ(cgal_faces, faces) << format;
+  }
+}
+
+TEST(Readers, MalformedPlyIsRefusedWithItsReason)
+{
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  Soup_points points;
+  Soup_faces faces;
+  EXPECT_EQ(read(header + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "ply", points, faces), "");
+  EXPECT_NE(read(header + "0 0 0\n1 0 0\n", "ply", points, faces).find("truncated: 2 of 3 rows of element vertex"),
+            std::string::npos);
+  EXPECT_NE(read(header + "0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", "ply", points, faces).find("'zero' is not a number"),
+            std::string::npos);
+  EXPECT_NE(read(header + "0 0 0\n1 0 0\n0 1 0\n200 0 1 2\n", "ply", points, faces).find("a PLY list longer than"),
+            std::string::npos);
+  EXPECT_NE(read(header + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "ply", points, faces).find("refers to vertex -1"),
+            std::string::npos);
+  // Binary: a list count of 2e9 in a file of a hundred bytes is refused before anything is allocated.
+  std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
+                       "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+  const std::int32_t count = 2000000000;
+  binary.append(reinterpret_cast<const char*>(&count), 4);
+  binary.append(8, '\0');
+  EXPECT_NE(read(binary, "ply", points, faces).find("a PLY list longer than"), std::string::npos);
+}
