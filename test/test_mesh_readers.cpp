@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <sstream>
@@ -125,6 +126,9 @@ TEST(Readers, MalformedPlyIsRefusedWithItsReason)
             std::string::npos);
   EXPECT_NE(read(header + "0 0 0\n1 0 0\n0 1 0\n3 0 -1 2\n", "ply", points, faces).find("refers to vertex -1"),
             std::string::npos);
+  // A coordinate beyond float's range is infinite (the repairs refuse it), not silently 0.
+  ASSERT_EQ(read(header + "0 0 0\n1e400 0 0\n0 1 0\n3 0 1 2\n", "ply", points, faces), "");
+  EXPECT_TRUE(std::isinf(points[1].x()));
   // Binary: a list count of 2e9 in a file of a hundred bytes is refused before anything is allocated.
   std::string binary = "ply\nformat binary_little_endian 1.0\nelement vertex 0\nproperty float x\nproperty float y\n"
                        "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
