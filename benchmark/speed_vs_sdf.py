@@ -6,7 +6,12 @@ interleaved run by run, medians. Usage:
   benchmark/speed_vs_sdf.py TOOL MESH [MESH ...]      (.gz meshes are unpacked to a temp dir)
 
 Options: --repeat N (default 3; meshes over 100k faces run once), --markdown FILE.
-Prints a Markdown table and the growth exponents (time ~ faces^b, least squares in log-log)."""
+Prints a Markdown table and the growth exponents (time ~ faces^b, least squares in log-log).
+
+  benchmark/speed_vs_sdf.py --batch JOBS TOOL MESH|FOLDER [...]
+
+Batch throughput instead: the meshes in one batch run (--output-dir, --jobs JOBS) of ours, then
+one of SDF (--method sdf), each timed from outside; prints meshes per second for both."""
 import gzip, json, math, os, shutil, statistics, subprocess, sys, tempfile, time
 
 
@@ -29,8 +34,33 @@ def slope(xs, ys):
     return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
 
 
+def batch(jobs, tool, inputs):
+    rows = []
+    for method in ("poisson", "sdf"):
+        out = tempfile.mkdtemp()
+        try:
+            start = time.perf_counter()
+            r = subprocess.run([tool, "--output-dir", out, "--jobs", str(jobs), "--method", method] + inputs,
+                               capture_output=True, text=True)
+            wall = time.perf_counter() - start
+            lines = [json.loads(l) for l in open(os.path.join(out, "summary.jsonl")) if l.strip()]
+        finally:
+            shutil.rmtree(out)
+        ok = sum(1 for l in lines if l.get("status") == "ok")
+        rows.append((method, len(lines), ok, wall, r.returncode))
+        print(f"{method}: {len(lines)} meshes ({ok} ok) in {wall:.1f} s", file=sys.stderr, flush=True)
+    print(f"| batch, --jobs {jobs} | meshes | ok | wall s | meshes per second |")
+    print("|---|---:|---:|---:|---:|")
+    for method, n, ok, wall, _ in rows:
+        print(f"| {'ours' if method == 'poisson' else 'SDF'} | {n} | {ok} | {wall:.1f} | {n / wall:.2f} |")
+    print(f"\nThroughput ours / SDF: {rows[1][3] / rows[0][3]:.0f}x")
+
+
 def main():
     args = sys.argv[1:]
+    if args and args[0] == "--batch":
+        batch(int(args[1]), args[2], args[3:])
+        return
     repeat, markdown = 3, None
     if "--repeat" in args:
         i = args.index("--repeat"); repeat = int(args[i + 1]); del args[i:i + 2]
