@@ -6,6 +6,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H
 
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -84,7 +85,8 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented.
 template <typename TriangleMesh, typename NamedParameters>
-Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np)
+Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np,
+                            unsigned threads = 1)
 {
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
@@ -94,39 +96,59 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   d.centroid.assign(n, {{0, 0, 0}});
   d.normal.assign(n, {{0, 0, 0}});
   d.area.assign(n, 0.0);
-  for(std::size_t f = 0; f < n; ++f) {
-    const auto& ids = geometry.faces[f];
-    if(ids.size() < 3) continue;
-    std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}};
-    for(std::size_t v : ids)
-      for(int a = 0; a < 3; ++a) c[a] += geometry.points[v][a] / ids.size();
-    const auto& p0 = geometry.points[ids[0]];
-    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-      const auto t = cross(sub(geometry.points[ids[i]], p0), sub(geometry.points[ids[i + 1]], p0));
-      for(int a = 0; a < 3; ++a) nrm[a] += t[a];
+  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for(std::size_t f = begin; f < end; ++f) {
+      const auto& ids = geometry.faces[f];
+      if(ids.size() < 3) continue;
+      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}};
+      for(std::size_t v : ids)
+        for(int a = 0; a < 3; ++a) c[a] += geometry.points[v][a] / ids.size();
+      const auto& p0 = geometry.points[ids[0]];
+      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+        const auto t = cross(sub(geometry.points[ids[i]], p0), sub(geometry.points[ids[i + 1]], p0));
+        for(int a = 0; a < 3; ++a) nrm[a] += t[a];
+      }
+      const double len = std::sqrt(dot3(nrm, nrm));
+      d.area[f] = len / 2;
+      if(len > 0)
+        for(int a = 0; a < 3; ++a) nrm[a] /= len;
+      d.centroid[f] = c;
+      d.normal[f] = nrm;
     }
-    const double len = std::sqrt(dot3(nrm, nrm));
-    d.area[f] = len / 2;
-    if(len > 0)
-      for(int a = 0; a < 3; ++a) nrm[a] /= len;
-    d.centroid[f] = c;
-    d.normal[f] = nrm;
-  }
+  });
 
   orient_normals_outwards(geometry, d.normal);
 
+  // The edges face by face, in the faces' order: each range of faces counts its edges, then
+  // writes them at its offset (no copy of the lists, which set the peak memory here).
+  using Face = typename boost::graph_traits<TriangleMesh>::face_descriptor;
+  const std::vector<Face> all_faces(faces(tm).begin(), faces(tm).end());
+  const std::size_t ranges = range_count(all_faces.size(), threads, 20000);
+  std::vector<std::size_t> offset(ranges + 1, 0);
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;
-  ends.reserve(3 * n); // a closed triangle mesh's: allocated once
-  props.reserve(3 * n);
-  for(auto f : faces(tm)) {
-    const std::size_t fi = static_cast<std::size_t>(get(fim, f));
-    for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
-      const auto g = face(opposite(h, tm), tm);
-      if(g == boost::graph_traits<TriangleMesh>::null_face()) continue;
-      const std::size_t gi = static_cast<std::size_t>(get(fim, g));
-      if(gi == fi) continue;
-      Dual_edge e;
+  auto for_each_edge = [&](std::size_t begin, std::size_t end, const auto& use) {
+    for(std::size_t i = begin; i < end; ++i) {
+      const Face f = all_faces[i];
+      const std::size_t fi = static_cast<std::size_t>(get(fim, f));
+      for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
+        const auto g = face(opposite(h, tm), tm);
+        if(g == boost::graph_traits<TriangleMesh>::null_face()) continue;
+        const std::size_t gi = static_cast<std::size_t>(get(fim, g));
+        if(gi != fi) use(h, fi, gi);
+      }
+    }
+  };
+  for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
+    for_each_edge(begin, end, [&](auto, std::size_t, std::size_t) { ++offset[r + 1]; });
+  });
+  for(std::size_t r = 0; r < ranges; ++r) offset[r + 1] += offset[r];
+  ends.resize(offset[ranges]);
+  props.resize(offset[ranges]);
+  for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
+    std::size_t k = offset[r];
+    for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
+      Dual_edge& e = props[k];
       e.length = std::sqrt(dot3(sub(d.centroid[gi], d.centroid[fi]), sub(d.centroid[gi], d.centroid[fi])));
       const auto& a = geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))];
       const auto& b = geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))];
@@ -134,10 +156,9 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
       e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
       // The neighbour's centroid above this face's plane: the surface folds inwards.
       e.concave = dot3(d.normal[fi], sub(d.centroid[gi], d.centroid[fi])) > 0;
-      ends.emplace_back(fi, gi);
-      props.push_back(e);
-    }
-  }
+      ends[k++] = {fi, gi};
+    });
+  });
   d.graph = Dual_graph::Graph(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(), props.begin(), n);
   return d;
 }

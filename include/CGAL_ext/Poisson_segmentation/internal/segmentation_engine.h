@@ -203,7 +203,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
 {
   const Stage_reporter report(s.verbose);
   auto start = std::chrono::steady_clock::now();
-  const Dual_graph dual = build_dual_graph(tm, r.geometry, np);
+  const Dual_graph dual = build_dual_graph(tm, r.geometry, np, r.statistics.threads);
   const std::size_t n = dual.number_of_faces();
   std::vector<char> real_face(n);
   for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry.faces[f].size() >= 3;
