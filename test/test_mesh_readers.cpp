@@ -4,6 +4,7 @@
 
 #include <tools/mesh_readers.h>
 
+#include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/PLY.h>
 
 #include <gtest/gtest.h>
@@ -136,4 +137,38 @@ TEST(Readers, MalformedPlyIsRefusedWithItsReason)
   binary.append(reinterpret_cast<const char*>(&count), 4);
   binary.append(8, '\0');
   EXPECT_NE(read(binary, "ply", points, faces).find("a PLY list longer than"), std::string::npos);
+}
+
+TEST(Readers, ObjGivesTheSoupCgalReads)
+{
+  // Every face form, negative (relative) indices, comments, groups, normals and texture
+  // coordinates, a fourth coordinate, carriage returns.
+  const std::string obj = "# a comment\nmtllib x.mtl\no thing\nv 0.1 0.2 0.3\nv 1.7 0 0 1.0\nv 0 1.3 -0.25\r\n"
+                          "vt 0.5 0.5\nvn 0 0 1\ng part_0\ns off\nusemtl m\nf 1 3 2\nf 1/1 2/1 -1/1\n"
+                          "v 0 0 1e-3\nf 2//1 3//1 4//1\nf 1/1/1 4/1/1 -2/1/1\r\n";
+  Soup_points points;
+  Soup_faces faces;
+  ASSERT_EQ(read(obj, "obj", points, faces), "");
+  std::istringstream is(obj);
+  Soup_points cgal_points;
+  Soup_faces cgal_faces;
+  ASSERT_TRUE(CGAL::IO::read_OBJ(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false)));
+  EXPECT_EQ(points, cgal_points);
+  EXPECT_EQ(faces, cgal_faces);
+  EXPECT_EQ(faces.size(), 4u);
+  EXPECT_EQ(faces[1], (std::vector<std::size_t>{0, 1, 2}));
+  EXPECT_EQ(faces[3], (std::vector<std::size_t>{0, 3, 2}));
+}
+
+TEST(Readers, MalformedObjIsRefusedWithItsReason)
+{
+  Soup_points points;
+  Soup_faces faces;
+  const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  EXPECT_EQ(read(v + "f 1 2 3\nl 1 2\n", "obj", points, faces), ""); // a line statement is not an error
+  EXPECT_NE(read("v 0 0\n", "obj", points, faces).find("line 1: a vertex needs 3 coordinates"), std::string::npos);
+  EXPECT_NE(read("v 0 x 0\n", "obj", points, faces).find("'x' is not a number"), std::string::npos);
+  EXPECT_NE(read(v + "f 1 2 a\n", "obj", points, faces).find("'a' is not a vertex index"), std::string::npos);
+  EXPECT_NE(read(v + "f 0 1 2\n", "obj", points, faces).find("refers to vertex 0"), std::string::npos);
+  EXPECT_NE(read(v + "f 1 2 -4\n", "obj", points, faces).find("before the first"), std::string::npos);
 }

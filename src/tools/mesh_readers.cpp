@@ -3,7 +3,6 @@
 #include <tools/mesh_readers.h>
 #include <tools/ply_reader.h>
 
-#include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/OFF.h>
 #include <CGAL/IO/STL.h>
 #include <CGAL/IO/io.h>
@@ -295,6 +294,49 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
   return "";
 }
 
+std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
+{
+  std::string buffer(static_cast<std::size_t>(size), '\0');
+  is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
+  buffer.resize(static_cast<std::size_t>(is.gcount()));
+  Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
+  auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
+  points.clear();
+  polygons.clear();
+  std::string_view w;
+  while(lines.next_line()) {
+    lines.word(w);
+    if(w == "v") {
+      double c[3];
+      for(double& x : c) {
+        if(!lines.word(w)) return at_line() + ": a vertex needs 3 coordinates";
+        if(!parse_number(w, x)) return at_line() + ": '" + quoted_start(w) + "' is not a number";
+      }
+      points.emplace_back(c[0], c[1], c[2]); // a fourth (w) or colours after them are not read, as CGAL does
+    } else if(w == "f") {
+      std::vector<std::size_t> face;
+      while(lines.word(w)) {
+        // v, v/vt, v//vn or v/vt/vn: the vertex is the integer before the first slash.
+        const std::string_view vertex = w.substr(0, w.find('/'));
+        const bool negative = !vertex.empty() && vertex[0] == '-';
+        std::uintmax_t i = 0;
+        if(!parse_count(negative ? vertex.substr(1) : vertex, i))
+          return at_line() + ": '" + quoted_start(w) + "' is not a vertex index";
+        const std::string face_number = "face " + std::to_string(polygons.size());
+        if(i == 0) return face_number + " refers to vertex 0 (" + at_line() + "; OBJ counts from 1)";
+        // A negative index counts back from the last vertex read so far.
+        if(negative && i > points.size())
+          return face_number + " refers to vertex -" + std::to_string(i) + ", before the first (" + at_line() + ")";
+        face.push_back(negative ? static_cast<std::size_t>(points.size() - i) : static_cast<std::size_t>(i - 1));
+      }
+      polygons.push_back(std::move(face));
+    }
+    // Every other statement (vt, vn, g, o, s, usemtl, mtllib, l, ...) carries nothing we use.
+  }
+  return "";
+}
+
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {
@@ -307,6 +349,7 @@ std::string read_polygon_soup(std::istream& is, const std::string& format, std::
     buffer.resize(static_cast<std::size_t>(is.gcount()));
     return read_ply(buffer, points, polygons);
   }
+  if(format == "obj") return read_ascii_obj(is, points, polygons, size);
   if(format == "off") {
     const std::string problem = read_ascii_off(is, points, polygons, size);
     if(problem != "binary") return problem;
@@ -318,10 +361,9 @@ std::string read_polygon_soup(std::istream& is, const std::string& format, std::
     // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
     Silenced_cerr quiet;
     const auto np = CGAL::parameters::verbose(false);
-    CGAL::IO::set_mode(is, format == "obj" ? CGAL::IO::ASCII : CGAL::IO::BINARY);
+    CGAL::IO::set_mode(is, CGAL::IO::BINARY);
     if(format == "stl") read = CGAL::IO::read_STL(is, points, polygons, np);
-    else if(format == "off") read = CGAL::IO::read_OFF(is, points, polygons, np);
-    else read = CGAL::IO::read_OBJ(is, points, polygons, np);
+    else read = CGAL::IO::read_OFF(is, points, polygons, np);
   } catch(const std::exception&) {
     read = false; // CGAL's readers throw on some malformed input (length_error, bad_alloc)
   }

@@ -34,10 +34,19 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size);
 std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
                                   std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size);
 
+/// Reads an OBJ file into a polygon soup: `v` lines (the first three numbers) and `f` lines
+/// (`v`, `v/vt`, `v//vn`, `v/vt/vn`; negative indices count back from the last vertex read), one
+/// pass over one buffer; every other statement is ignored. Returns "" or the reason (a vertex
+/// short of coordinates, a token that is not a number or an index, index 0, a relative index
+/// before the first vertex). CGAL's `read_OBJ`, which it replaced, gives the same soup on files it
+/// reads, and refused files with statements it does not know (`l`, for one).
+std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size);
+
 /// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
 /// opened in binary mode, into `points` and `polygons`; returns "" or the reason. ASCII OFF is
-/// read by `read_ascii_off()`, PLY by `read_ply()` once `ply_header_problem()` accepts its
-/// header, the rest by CGAL's readers.
+/// read by `read_ascii_off()`, OBJ by `read_ascii_obj()`, PLY by `read_ply()` once
+/// `ply_header_problem()` accepts its header, STL and binary OFF by CGAL's readers.
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons);
 
