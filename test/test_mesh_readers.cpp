@@ -6,9 +6,11 @@
 
 #include <CGAL/IO/OBJ.h>
 #include <CGAL/IO/PLY.h>
+#include <CGAL/IO/STL.h>
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -171,4 +173,70 @@ TEST(Readers, MalformedObjIsRefusedWithItsReason)
   EXPECT_NE(read(v + "f 1 2 a\n", "obj", points, faces).find("'a' is not a vertex index"), std::string::npos);
   EXPECT_NE(read(v + "f 0 1 2\n", "obj", points, faces).find("refers to vertex 0"), std::string::npos);
   EXPECT_NE(read(v + "f 1 2 -4\n", "obj", points, faces).find("before the first"), std::string::npos);
+}
+
+namespace {
+
+// The tetrahedron and quad above as triangles, one with -0 where another has 0, in binary STL.
+std::string stl(bool ascii)
+{
+  std::vector<std::array<std::array<float, 3>, 3>> triangles;
+  for(const auto& p : polygons)
+    for(std::size_t i = 1; i + 1 < p.size(); ++i) {
+      std::array<std::array<float, 3>, 3> t;
+      const int v[3] = {p[0], p[i], p[i + 1]};
+      for(int k = 0; k < 3; ++k)
+        for(int a = 0; a < 3; ++a) t[k][a] = static_cast<float>(corners[v[k]][a]);
+      triangles.push_back(t);
+    }
+  triangles[2][0][2] = -0.0f; // corners[1].z is 0
+  std::ostringstream out;
+  if(ascii) {
+    out.precision(9);
+    out << "solid test\n";
+    for(const auto& t : triangles) {
+      out << "  facet normal 0 0 1\n    outer loop\n";
+      for(const auto& v : t) out << "      vertex " << v[0] << ' ' << v[1] << ' ' << v[2] << '\n';
+      out << "    endloop\n  endfacet\n";
+    }
+    out << "endsolid test\n";
+    return out.str();
+  }
+  std::string s(80, 'x');
+  const std::uint32_t n = static_cast<std::uint32_t>(triangles.size());
+  s.append(reinterpret_cast<const char*>(&n), 4);
+  for(const auto& t : triangles) {
+    s.append(12, '\0');
+    for(const auto& v : t) s.append(reinterpret_cast<const char*>(v.data()), 12);
+    s.append(2, '\0');
+  }
+  return s;
+}
+
+} // namespace
+
+TEST(Readers, StlInBothEncodingsGivesTheSoupCgalReads)
+{
+  for(bool ascii : {false, true}) {
+    const std::string bytes = stl(ascii);
+    Soup_points points;
+    Soup_faces faces;
+    ASSERT_EQ(read(bytes, "stl", points, faces), "") << ascii;
+    std::istringstream is(bytes);
+    CGAL::IO::set_mode(is, CGAL::IO::BINARY);
+    Soup_points cgal_points;
+    Soup_faces cgal_faces;
+    ASSERT_TRUE(CGAL::IO::read_STL(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false))) << ascii;
+    EXPECT_EQ(points, cgal_points) << ascii;
+    EXPECT_EQ(faces, cgal_faces) << ascii;
+    EXPECT_EQ(points.size(), corners.size()) << ascii; // equal points merged, -0 with 0
+  }
+  // Cut short, or a facet of four vertices: refused with the reason.
+  Soup_points points;
+  Soup_faces faces;
+  const std::string binary = stl(false);
+  EXPECT_NE(read(binary.substr(0, binary.size() - 10), "stl", points, faces).find("truncated"), std::string::npos);
+  const std::string four = "solid q\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\n"
+                           "vertex 0 1 0\nendloop\nendfacet\nendsolid q\n";
+  EXPECT_NE(read(four, "stl", points, faces).find("has 4 vertices"), std::string::npos);
 }

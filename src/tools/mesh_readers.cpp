@@ -2,9 +2,9 @@
 
 #include <tools/mesh_readers.h>
 #include <tools/ply_reader.h>
+#include <tools/stl_reader.h>
 
 #include <CGAL/IO/OFF.h>
-#include <CGAL/IO/STL.h>
 #include <CGAL/IO/io.h>
 
 #include <algorithm>
@@ -36,6 +36,18 @@ private:
 };
 
 } // namespace
+
+bool parse_number(std::string_view w, double& x)
+{
+  if(w.size() > 1 && w[0] == '+' && w[1] != '-') w.remove_prefix(1); // from_chars refuses a '+'
+  const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
+  if(r.ec == std::errc::result_out_of_range) { // strtod's answer: +-inf or 0
+    const std::string copy(w);
+    x = std::strtod(copy.c_str(), nullptr);
+    return true;
+  }
+  return r.ec == std::errc() && r.ptr == w.data() + w.size();
+}
 
 std::string ply_header_problem(std::istream& is, std::uintmax_t size)
 {
@@ -187,18 +199,6 @@ private:
   std::size_t m_line_number = 0;
 };
 
-// A whole word as a number (what strtod reads, but locale-free and without a copy).
-bool parse_number(std::string_view w, double& x)
-{
-  if(w.size() > 1 && w[0] == '+' && w[1] != '-') w.remove_prefix(1); // from_chars refuses a '+'
-  const auto r = std::from_chars(w.data(), w.data() + w.size(), x);
-  if(r.ec == std::errc::result_out_of_range) { // strtod's answer: +-inf or 0
-    const std::string copy(w);
-    x = std::strtod(copy.c_str(), nullptr);
-    return true;
-  }
-  return r.ec == std::errc() && r.ptr == w.data() + w.size();
-}
 
 // A whole word of at most 18 decimal digits.
 bool parse_count(std::string_view w, std::uintmax_t& n)
@@ -340,15 +340,19 @@ std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {
+  auto whole_file = [&] {
+    std::string buffer(static_cast<std::size_t>(size), '\0');
+    is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
+    buffer.resize(static_cast<std::size_t>(is.gcount()));
+    return buffer;
+  };
   if(format == "ply") {
     if(const std::string problem = ply_header_problem(is, size); !problem.empty()) return problem;
     is.clear();
     is.seekg(0);
-    std::string buffer(static_cast<std::size_t>(size), '\0');
-    is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
-    buffer.resize(static_cast<std::size_t>(is.gcount()));
-    return read_ply(buffer, points, polygons);
+    return read_ply(whole_file(), points, polygons);
   }
+  if(format == "stl") return read_stl(whole_file(), points, polygons);
   if(format == "obj") return read_ascii_obj(is, points, polygons, size);
   if(format == "off") {
     const std::string problem = read_ascii_off(is, points, polygons, size);
@@ -362,8 +366,7 @@ std::string read_polygon_soup(std::istream& is, const std::string& format, std::
     Silenced_cerr quiet;
     const auto np = CGAL::parameters::verbose(false);
     CGAL::IO::set_mode(is, CGAL::IO::BINARY);
-    if(format == "stl") read = CGAL::IO::read_STL(is, points, polygons, np);
-    else read = CGAL::IO::read_OFF(is, points, polygons, np);
+    read = CGAL::IO::read_OFF(is, points, polygons, np); // OFF BINARY
   } catch(const std::exception&) {
     read = false; // CGAL's readers throw on some malformed input (length_error, bad_alloc)
   }

@@ -10,12 +10,17 @@
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tools {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
+
+/// Whether the whole of `w` is a number, read into `x` as strtod would (+-inf beyond the range
+/// of a double), but locale-free and without a copy.
+bool parse_number(std::string_view w, double& x);
 
 /// An empty string when the PLY header in `is` is well formed and its element counts fit in
 /// `size` bytes (every element takes at least 2), else the reason. The rules were made for
@@ -46,7 +51,7 @@ std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
 /// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
 /// opened in binary mode, into `points` and `polygons`; returns "" or the reason. ASCII OFF is
 /// read by `read_ascii_off()`, OBJ by `read_ascii_obj()`, PLY by `read_ply()` once
-/// `ply_header_problem()` accepts its header, STL and binary OFF by CGAL's readers.
+/// `ply_header_problem()` accepts its header, STL by `read_stl()`, binary OFF by CGAL's reader.
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons);
 
