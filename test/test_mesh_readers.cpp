@@ -29,6 +29,20 @@ std::string read(const std::string& bytes, const std::string& format, Soup_point
   return tools::read_polygon_soup(is, format, bytes.size(), points, faces);
 }
 
+// The soup CGAL's reader `cgal_read(is, points, faces, np)` reads from `bytes`: the reference.
+template <typename Cgal_reader>
+void expect_cgal_soup(const std::string& bytes, const Cgal_reader& cgal_read, const Soup_points& points,
+                      const Soup_faces& faces, const std::string& what)
+{
+  std::istringstream is(bytes);
+  CGAL::IO::set_mode(is, CGAL::IO::BINARY);
+  Soup_points cgal_points;
+  Soup_faces cgal_faces;
+  ASSERT_TRUE(cgal_read(is, cgal_points, cgal_faces)) << what;
+  EXPECT_EQ(points, cgal_points) << what;
+  EXPECT_EQ(faces, cgal_faces) << what;
+}
+
 // A tetrahedron and a quad on its side, with coordinates that are not floats exactly.
 const std::vector<std::array<double, 3>> corners = {{0.1, 0.2, 0.3}, {1.7, 0, 0}, {0, 1.3, -0.25}, {0, 0, 1e-3}, {2, 2, 2}};
 const std::vector<std::vector<int>> polygons = {{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}, {1, 4, 2, 3}};
@@ -104,13 +118,9 @@ TEST(Readers, PlyInEveryEncodingGivesTheSoupCgalReads)
     for(std::size_t v = 0; v < points.size(); ++v)
       for(int a = 0; a < 3; ++a) EXPECT_EQ(points[v][a], double(float(corners[v][a]))) << format; // read as float
     // CGAL's reader, which ours replaced, reads the same points and faces.
-    std::istringstream is(bytes);
-    CGAL::IO::set_mode(is, CGAL::IO::BINARY);
-    Soup_points cgal_points;
-    Soup_faces cgal_faces;
-    ASSERT_TRUE(CGAL::IO::read_PLY(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false))) << format;
-    EXPECT_EQ(cgal_points, points) << format;
-    EXPECT_EQ(cgal_faces, faces) << format;
+    expect_cgal_soup(bytes, [](std::istream& is, Soup_points& p, Soup_faces& f) {
+      return CGAL::IO::read_PLY(is, p, f, CGAL::parameters::verbose(false));
+    }, points, faces, format);
   }
 }
 
@@ -151,12 +161,9 @@ TEST(Readers, ObjGivesTheSoupCgalReads)
   Soup_points points;
   Soup_faces faces;
   ASSERT_EQ(read(obj, "obj", points, faces), "");
-  std::istringstream is(obj);
-  Soup_points cgal_points;
-  Soup_faces cgal_faces;
-  ASSERT_TRUE(CGAL::IO::read_OBJ(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false)));
-  EXPECT_EQ(points, cgal_points);
-  EXPECT_EQ(faces, cgal_faces);
+  expect_cgal_soup(obj, [](std::istream& is, Soup_points& p, Soup_faces& f) {
+    return CGAL::IO::read_OBJ(is, p, f, CGAL::parameters::verbose(false));
+  }, points, faces, "obj");
   EXPECT_EQ(faces.size(), 4u);
   EXPECT_EQ(faces[1], (std::vector<std::size_t>{0, 1, 2}));
   EXPECT_EQ(faces[3], (std::vector<std::size_t>{0, 3, 2}));
@@ -222,13 +229,9 @@ TEST(Readers, StlInBothEncodingsGivesTheSoupCgalReads)
     Soup_points points;
     Soup_faces faces;
     ASSERT_EQ(read(bytes, "stl", points, faces), "") << ascii;
-    std::istringstream is(bytes);
-    CGAL::IO::set_mode(is, CGAL::IO::BINARY);
-    Soup_points cgal_points;
-    Soup_faces cgal_faces;
-    ASSERT_TRUE(CGAL::IO::read_STL(is, cgal_points, cgal_faces, CGAL::parameters::verbose(false))) << ascii;
-    EXPECT_EQ(points, cgal_points) << ascii;
-    EXPECT_EQ(faces, cgal_faces) << ascii;
+    expect_cgal_soup(bytes, [](std::istream& is, Soup_points& p, Soup_faces& f) {
+      return CGAL::IO::read_STL(is, p, f, CGAL::parameters::verbose(false));
+    }, points, faces, ascii ? "ascii" : "binary");
     EXPECT_EQ(points.size(), corners.size()) << ascii; // equal points merged, -0 with 0
   }
   // Cut short, or a facet of four vertices: refused with the reason.

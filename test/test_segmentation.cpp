@@ -10,6 +10,7 @@
 
 #include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/Polyhedron_3.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <map>
@@ -290,10 +291,14 @@ TEST(Segmentation, Deterministic)
 
 TEST(Segmentation, AnyThreadCountGivesTheSameSignatureAndLabels)
 {
-  // Threads split the voxelization by grid columns and the signature by vertices: each range is
-  // computed as one thread would, so the count changes nothing, not even the last bit.
+  // Threads split the voxelization by grid columns, the signature by vertices and the dual graph
+  // by faces: each range is computed as one thread would, so the count changes nothing, not even
+  // the last bit. The elephant is subdivided twice (89k faces, 44k vertices) so that every one of
+  // those stages splits (ranges of at least 20,000 faces, 5,000 vertices, 64 columns).
   Mesh elephant;
   REQUIRE_SAMPLE_MESH("elephant.off", elephant);
+  CGAL::Subdivision_method_3::Loop_subdivision(elephant, CGAL::parameters::number_of_iterations(2));
+  ASSERT_GT(elephant.number_of_faces(), 2 * 20000u);
   const Mesh torso = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5)));
   for(const Mesh* m : std::vector<const Mesh*>{&elephant, &torso}) {
     auto signature = [m](int threads) {

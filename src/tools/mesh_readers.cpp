@@ -212,6 +212,16 @@ bool parse_count(std::string_view w, std::uintmax_t& n)
   return true;
 }
 
+// The rest of `is`, at most `size` bytes, in one buffer: the size is known, so there is one
+// read and no per-line allocation.
+std::string whole_file(std::istream& is, std::uintmax_t size)
+{
+  std::string buffer(static_cast<std::size_t>(size), '\0');
+  is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
+  buffer.resize(static_cast<std::size_t>(is.gcount()));
+  return buffer;
+}
+
 std::string quoted_start(std::string_view w) { return std::string(w.substr(0, 20)); }
 
 } // namespace
@@ -219,11 +229,7 @@ std::string quoted_start(std::string_view w) { return std::string(w.substr(0, 20
 std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
                            std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
 {
-  // The whole file in one buffer: the size is known (and checked against what the header
-  // announces), so there is one read and no per-line allocation.
-  std::string buffer(static_cast<std::size_t>(size), '\0');
-  is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
-  buffer.resize(static_cast<std::size_t>(is.gcount()));
+  const std::string buffer = whole_file(is, size);
   Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
   auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
 
@@ -297,9 +303,7 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
 std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
                            std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
 {
-  std::string buffer(static_cast<std::size_t>(size), '\0');
-  is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
-  buffer.resize(static_cast<std::size_t>(is.gcount()));
+  const std::string buffer = whole_file(is, size);
   Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
   auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
   points.clear();
@@ -340,19 +344,13 @@ std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
                                      std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {
-  auto whole_file = [&] {
-    std::string buffer(static_cast<std::size_t>(size), '\0');
-    is.read(&buffer[0], static_cast<std::streamsize>(buffer.size()));
-    buffer.resize(static_cast<std::size_t>(is.gcount()));
-    return buffer;
-  };
   if(format == "ply") {
     if(const std::string problem = ply_header_problem(is, size); !problem.empty()) return problem;
     is.clear();
     is.seekg(0);
-    return read_ply(whole_file(), points, polygons);
+    return read_ply(whole_file(is, size), points, polygons);
   }
-  if(format == "stl") return read_stl(whole_file(), points, polygons);
+  if(format == "stl") return read_stl(whole_file(is, size), points, polygons);
   if(format == "obj") return read_ascii_obj(is, points, polygons, size);
   if(format == "off") {
     const std::string problem = read_ascii_off(is, points, polygons, size);

@@ -3,7 +3,6 @@
 #include <tools/stl_reader.h>
 
 #include <array>
-#include <cctype>
 #include <cstdint>
 #include <cstring>
 
@@ -148,7 +147,7 @@ std::string read_ascii(std::string_view data, std::vector<Point>& points, std::v
 std::string read_stl(std::string_view data, std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
 {
   std::size_t first = 0;
-  while(first < data.size() && std::isspace(static_cast<unsigned char>(data[first]))) ++first;
+  while(first < data.size() && is_space(data[first])) ++first;
   if(data.size() - first < 6) { // CGAL: an empty file
     points.clear();
     polygons.clear();
