@@ -13,7 +13,9 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 
+#include <algorithm>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace test_support;
@@ -105,11 +107,14 @@ TEST(Segmentation, PartsOfPartsRefineTheFirstLevel)
   std::size_t flat_parts = 0, deep_parts = 0;
   std::vector<CGAL_ext::Segmented_part> flat_tree, tree;
   CGAL_ext::Poisson_segmentation_statistics stats;
-  const auto flat = segment(m, P::max_depth(1) | P::segmentation_hierarchy(&flat_tree), &flat_parts);
-  const auto deep = segment(m, P::max_depth(2) | P::segmentation_hierarchy(&tree) | P::segmentation_statistics(&stats),
+  // On one grid: the consensus of several may keep another grid at another depth.
+  const auto flat =
+      segment(m, P::consensus_grids(1) | P::max_depth(1) | P::segmentation_hierarchy(&flat_tree), &flat_parts);
+  const auto deep = segment(m, P::consensus_grids(1) | P::max_depth(2) | P::segmentation_hierarchy(&tree) |
+                                   P::segmentation_statistics(&stats),
                             &deep_parts);
   // The default is two levels, and the elephant's parts have parts (its head and trunk).
-  EXPECT_EQ(deep, segment(m));
+  EXPECT_EQ(deep, segment(m, P::consensus_grids(1)));
   EXPECT_GT(deep_parts, flat_parts);
   EXPECT_EQ(stats.levels, 2);
   ASSERT_EQ(flat_tree.size(), flat_parts);
@@ -442,8 +447,96 @@ TEST(Segmentation, BadParametersThrow)
   EXPECT_THROW(segment(m, P::min_part_size(-0.1)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::refinement_band(0.0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::max_part_fraction(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::consensus_grids(0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::consensus_grids(16)), CGAL_ext::Invalid_input_error);
   // A ball has no limbs: one part.
   std::size_t parts = 0;
   segment(m, &parts);
   EXPECT_EQ(parts, 1u);
+}
+
+TEST(Consensus, GridsStepBySixteenthsAroundTheRequestedResolution)
+{
+  using CGAL_ext::internal::consensus_resolutions;
+  EXPECT_EQ(consensus_resolutions(64, 5), (std::vector<int>{64, 60, 68, 56, 72}));
+  EXPECT_EQ(consensus_resolutions(64, 1), (std::vector<int>{64}));
+  EXPECT_EQ(consensus_resolutions(64, 2), (std::vector<int>{64, 60}));
+  EXPECT_EQ(consensus_resolutions(16, 3), (std::vector<int>{16, 15, 17}));
+  // Never below 2 voxels: the coarser side runs out first.
+  EXPECT_EQ(consensus_resolutions(3, 4), (std::vector<int>{3, 2, 4, 5}));
+}
+
+TEST(Consensus, DisagreementIsTheAreaWeightedRandError)
+{
+  // Against the definition, pair by pair: the share of (area x area) of ordered pairs of faces
+  // that one labeling puts together and the other apart, on random labelings and areas.
+  std::mt19937 random(7);
+  for(int trial = 0; trial < 20; ++trial) {
+    const std::size_t n = 1 + random() % 40;
+    std::vector<int> a(n), b(n);
+    std::vector<double> area(n);
+    for(std::size_t f = 0; f < n; ++f) {
+      a[f] = static_cast<int>(random() % 4);
+      b[f] = static_cast<int>(random() % 3);
+      area[f] = 0.1 + (random() % 100) / 10.0;
+    }
+    double apart = 0, total = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      for(std::size_t j = 0; j < n; ++j) {
+        total += area[i] * area[j];
+        if((a[i] == a[j]) != (b[i] == b[j])) apart += area[i] * area[j];
+      }
+    EXPECT_NEAR(CGAL_ext::internal::labeling_disagreement(a, b, area), apart / total, 1e-12);
+  }
+  // Names of parts do not matter; a part split in two halves of equal area: 2 (1/2)(1/2) / 1.
+  const std::vector<double> unit(4, 1.0);
+  EXPECT_EQ(CGAL_ext::internal::labeling_disagreement({0, 0, 1, 1}, {1, 1, 0, 0}, unit), 0.0);
+  EXPECT_DOUBLE_EQ(CGAL_ext::internal::labeling_disagreement({0, 0, 0, 0}, {0, 0, 1, 1}, unit), 0.5);
+}
+
+TEST(Consensus, TheMedoidIsTheLabelingNearestTheOthers)
+{
+  const std::vector<double> area(6, 1.0);
+  // Two agree, a third differs: one of the two (the first); with a unique middle one, that one.
+  EXPECT_EQ(CGAL_ext::internal::medoid_labeling({{0, 0, 0, 1, 1, 1}, {0, 0, 0, 0, 1, 1}, {0, 0, 0, 0, 1, 1}}, area), 1u);
+  EXPECT_EQ(CGAL_ext::internal::medoid_labeling({{0, 0, 0, 0, 0, 1}, {0, 0, 0, 0, 1, 1}, {0, 0, 0, 1, 1, 1}}, area), 1u);
+  EXPECT_EQ(CGAL_ext::internal::medoid_labeling({{0, 1, 2, 3, 4, 5}}, area), 0u);
+}
+
+TEST(Consensus, TheLabelsAreThoseOfOneGridAndDoNotDependOnThreads)
+{
+  // The consensus keeps one grid's segmentation as it is: the same labels as that grid alone,
+  // and each grid runs as on its own, whatever the number of threads.
+  for(const char* name : {"elephant.off", "dino.off"}) {
+    Mesh m;
+    REQUIRE_SAMPLE_MESH(name, m);
+    CGAL_ext::Poisson_segmentation_statistics stats;
+    const auto labels = segment(m, P::segmentation_statistics(&stats) | P::threads(1));
+    EXPECT_EQ(stats.consensus_grids, std::size_t(CGAL_ext::defaults::consensus_grids)) << name;
+    const std::vector<int> grids = CGAL_ext::internal::consensus_resolutions(64, 5);
+    EXPECT_NE(std::find(grids.begin(), grids.end(), stats.consensus_resolution), grids.end()) << name;
+    CGAL_ext::Poisson_segmentation_statistics alone;
+    EXPECT_EQ(segment(m, P::consensus_grids(1) | P::voxel_resolution(stats.consensus_resolution) |
+                             P::segmentation_statistics(&alone)),
+              labels)
+        << name << " at resolution " << stats.consensus_resolution;
+    EXPECT_EQ(alone.consensus_resolution, stats.consensus_resolution);
+    EXPECT_EQ(stats.parts, alone.parts);
+    for(int threads : {2, 3}) EXPECT_EQ(segment(m, P::threads(threads)), labels) << name << ", " << threads << " threads";
+  }
+}
+
+TEST(Consensus, TheSignatureIsTheRequestedGrids)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  std::vector<double> alone(m.number_of_faces()), with_consensus(m.number_of_faces());
+  CGAL_ext::poisson_shape_signature(m, CGAL::make_property_map(alone));
+  std::vector<std::size_t> labels(m.number_of_faces());
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  CGAL_ext::poisson_segmentation(m, CGAL::make_property_map(labels),
+                                 P::signature_map(CGAL::make_property_map(with_consensus)) |
+                                     P::segmentation_statistics(&stats));
+  EXPECT_EQ(with_consensus, alone);
+  EXPECT_EQ(stats.signature.grid_size[0], 64);
 }

@@ -5,6 +5,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_H
 #define CGAL_EXT_POISSON_SEGMENTATION_H
 
+#include <CGAL_ext/Poisson_segmentation/internal/consensus.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
 #include <CGAL_ext/Poisson_segmentation/internal/segmentation_engine.h>
 #include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
@@ -132,6 +133,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.6}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{consensus_grids}
+///     \cgalParamDescription{segment on this many grids, at resolutions stepping by 1/16 of `voxel_resolution` around it (56, 60, 64, 68, 72 at 64), and keep the labels of the grid whose segmentation agrees best with the others' (area-weighted Rand index): a single grid's cuts flip on small changes of the geometry. 1: the requested grid alone. The signature (`signature_map`, `statistics`) is the requested grid's}
+///     \cgalParamType{int, in [1, 15]}
+///     \cgalParamDefault{5 with `ALL_BRANCHES`, 1 with `PAPER`}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{segmentation_statistics}
 ///     \cgalParamDescription{filled with counts, main-part labels and stage times}
 ///     \cgalParamType{`CGAL_ext::Poisson_segmentation_statistics*`}
@@ -178,10 +184,15 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   Poisson_segmentation_statistics stats;
   const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np);
   stats.signature = r.statistics;
-  const std::vector<int> label = internal::segment_components(
-      tm, r, settings, np, stats,
-      internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log)),
-      internal::requested_output<std::vector<Segmented_part>>(get_parameter(np, internal_np::segmentation_hierarchy)));
+  auto* log = internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log));
+  auto* hierarchy =
+      internal::requested_output<std::vector<Segmented_part>>(get_parameter(np, internal_np::segmentation_hierarchy));
+  const bool consensus =
+      settings.consensus_grids > 1 && settings.method == Segmentation_method::RECURSIVE_POISSON;
+  const std::vector<int> label = consensus
+                                     ? internal::consensus_segmentation(tm, r, settings, np, stats, log, hierarchy)
+                                     : internal::segment_components(tm, r, settings, np, stats, log, hierarchy);
+  if(!consensus) stats.consensus_resolution = internal::requested_resolution(np);
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   for(auto f : faces(tm)) put(labels, f, static_cast<Label>(label[static_cast<std::size_t>(get(fim, f))]));

@@ -36,6 +36,9 @@ std::string usage_text()
     "  --part-exit-threshold T  w_diff needed to cut a part at levels 2 and deeper (default " << D::part_exit_threshold << ")\n"
     "  --core-region-slack S distances are measured from every face within 1 + S of the core\n"
     "                        face's distance to the deepest voxel (default " << D::core_region_slack << "; 0: the core face alone)\n"
+    "  --grids N             segment on N grids around --resolution (steps of 1/16 of it) and keep\n"
+    "                        the labels that agree best with the others' (default " << D::consensus_grids << "; 1 with\n"
+    "                        --strategy paper; 1: one grid, about 3x faster, less steady)\n"
     "  --hierarchy FILE      write the parts' hierarchy as JSON: per label its parent, level,\n"
     "                        w_diff and input faces\n"
     "  --min-part-size F     merge parts under this fraction of the faces (default " << D::min_part_size << ")\n"
@@ -186,6 +189,8 @@ Options parse(int argc, char** argv)
       o.depth = parse_number<int>(a, value(), 1, 64);
     } else if(a == "--part-exit-threshold") {
       o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
+    } else if(a == "--grids") {
+      o.grids = parse_number<int>(a, value(), 1, 15);
     } else if(a == "--core-region-slack") {
       o.core_region_slack = parse_number<double>(a, value(), -1e-300, 10 + 1e-12);
     } else if(a == "--obj") {
@@ -274,6 +279,11 @@ int max_depth(const Options& o)
   return o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(o.strategy);
 }
 
+int consensus_grids(const Options& o)
+{
+  return o.grids > 0 ? o.grids : CGAL_ext::defaults::consensus_grids_for(o.strategy);
+}
+
 std::string message_with_flag(const std::exception& e)
 {
   // The library names its named parameters; the tool knows which of its flags sets each.
@@ -283,7 +293,8 @@ std::string message_with_flag(const std::exception& e)
       {"solver_tolerance", "--tolerance"},     {"exit_threshold", "--exit-threshold"},
       {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
       {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"},
-      {"core_region_slack", "--core-region-slack"}, {"threads", "--threads"}};
+      {"core_region_slack", "--core-region-slack"}, {"threads", "--threads"},
+      {"consensus_grids", "--grids"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

@@ -41,6 +41,7 @@ struct Options
   std::string strategy_name = "all-branches";
   double exit_threshold = -1; // the strategy's default (`defaults::exit_threshold_for`)
   int depth = 0;              // the strategy's default (`defaults::max_depth_for`)
+  int grids = 0;              // the strategy's default (`defaults::consensus_grids_for`)
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   std::string hierarchy_file;
@@ -78,6 +79,9 @@ double exit_threshold(const Options& o);
 
 /// The depth of the hierarchy in force: --depth, or the strategy's default.
 int max_depth(const Options& o);
+
+/// The grids that vote: --grids, or the strategy's default.
+int consensus_grids(const Options& o);
 
 /// An error's message, with the flag that changes the outcome where the library names a
 /// named parameter (`Invalid_input_error::parameter()`).

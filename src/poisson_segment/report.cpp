@@ -27,7 +27,9 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
         .add("components", stats.components)
         .add("decomposition_steps", stats.decomposition_steps)
         .add("max_depth", max_depth(o))
-        .add("levels", stats.levels);
+        .add("levels", stats.levels)
+        .add("consensus_grids", static_cast<int>(stats.consensus_grids))
+        .add("consensus_resolution", stats.consensus_resolution);
   j.add("resolution", o.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)
@@ -64,7 +66,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
       .add("signature", sig.seconds_signature)
       .add("dual_graph", stats.seconds_dual_graph)
       .add("decomposition", stats.seconds_decomposition)
-      .add("refinement", stats.seconds_refinement);
+      .add("refinement", stats.seconds_refinement)
+      .add("consensus", stats.seconds_consensus);
   if(o.method == "sdf") seconds.add("sdf_values", r.seconds_sdf_values).add("sdf_segmentation", r.seconds_sdf_segmentation);
   seconds.add("write", r.seconds_write);
   return j.add("seconds", seconds);

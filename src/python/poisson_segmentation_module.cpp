@@ -40,6 +40,7 @@ struct Parameters
   std::string decomposition_strategy = "all_branches";
   std::optional<double> exit_threshold;
   std::optional<int> max_depth;
+  std::optional<int> consensus_grids;
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   double min_part_size = CGAL_ext::defaults::min_part_size;
@@ -197,6 +198,7 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
         signature_parameters(p, &statistics.signature) | P::segmentation_method(method) | P::decomposition_strategy(s) |
             P::exit_threshold(p.exit_threshold.value_or(CGAL_ext::defaults::exit_threshold_for(s))) |
             P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
+            P::consensus_grids(p.consensus_grids.value_or(CGAL_ext::defaults::consensus_grids_for(s))) |
             P::part_exit_threshold(p.part_exit_threshold) | P::core_region_slack(p.core_region_slack) |
             P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
             P::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
@@ -233,6 +235,9 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     stats["seconds_dual_graph"] = statistics.seconds_dual_graph;
     stats["seconds_decomposition"] = statistics.seconds_decomposition;
     stats["seconds_refinement"] = statistics.seconds_refinement;
+    stats["consensus_grids"] = statistics.consensus_grids;
+    stats["consensus_resolution"] = statistics.consensus_resolution;
+    stats["seconds_consensus"] = statistics.seconds_consensus;
   }
   py::list tuple_items;
   tuple_items.append(result);
@@ -323,6 +328,7 @@ Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
     else if(segmentation && key == "segmentation_method") as(p.segmentation_method);
     else if(segmentation && key == "exit_threshold") as(p.exit_threshold);
     else if(segmentation && key == "max_depth") as(p.max_depth);
+    else if(segmentation && key == "consensus_grids") as(p.consensus_grids);
     else if(segmentation && key == "part_exit_threshold") as(p.part_exit_threshold);
     else if(segmentation && key == "core_region_slack") as(p.core_region_slack);
     else if(segmentation && key == "min_part_size") as(p.min_part_size);
@@ -365,7 +371,7 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "voxelizer='aabb'|'zbuffer'|'side_of_mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
       "solver_tolerance, signature_ring, principal_frame, interpolated_signature, close_holes,\n"
       "memory_limit (bytes), threads (0: every core), segmentation_method='recursive_poisson'|'gorelick',\n"
-      "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, part_exit_threshold,\n"
+      "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
       "core_region_slack, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
       "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"
       "w_diff, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"

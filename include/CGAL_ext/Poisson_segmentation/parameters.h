@@ -127,6 +127,7 @@ enum core_region_slack_t { core_region_slack };
 enum part_exit_threshold_t { part_exit_threshold };
 enum segmentation_hierarchy_t { segmentation_hierarchy };
 enum threads_t { threads };
+enum consensus_grids_t { consensus_grids };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -202,6 +203,7 @@ CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
 CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
 CGAL_EXT_NAMED_PARAMETER(threads)
+CGAL_EXT_NAMED_PARAMETER(consensus_grids)
 
 #undef CGAL_EXT_NAMED_PARAMETER
 
@@ -296,6 +298,16 @@ constexpr double gorelick_fraction = 0.6;
 constexpr bool verbose = false;
 /// Threads of the stages that run in parallel: 0 for every core.
 constexpr int threads = 0;
+/// Grids whose segmentations vote: the labels are those of the grid whose segmentation is
+/// nearest (area-weighted Rand index) to all the others'. The grids' resolutions step by 1/16
+/// of `voxel_resolution` around it (56, 60, 64, 68, 72 at 64). One grid decides each cut on a
+/// knife edge; five score better on the PSB and are steadier under noise (README).
+constexpr int consensus_grids = 5;
+/// Likewise the grids: the paper segments on one.
+constexpr int consensus_grids_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? 1 : consensus_grids;
+}
 /// Bytes the solve may use: three quarters of the physical memory where the system tells it,
 /// else 16 GiB.
 inline double memory_limit()

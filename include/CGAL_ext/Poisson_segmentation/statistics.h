@@ -80,6 +80,9 @@ struct Poisson_segmentation_statistics
   double seconds_dual_graph = 0;               ///< building the dual graph
   double seconds_decomposition = 0;            ///< the coarse decomposition, all components
   double seconds_refinement = 0;               ///< the graph-cut refinement and the clean-up
+  std::size_t consensus_grids = 1;             ///< grids whose segmentations voted (`consensus_grids`)
+  int consensus_resolution = 0;                ///< the resolution of the grid whose labels were kept
+  double seconds_consensus = 0;                ///< all the grids' segmentations, wall clock (0 for one grid)
 };
 
 } // namespace CGAL_ext

@@ -136,27 +136,6 @@ inline void consistency_errors(const std::vector<std::size_t>& a, const std::vec
   lce = n > 0 ? sl / n : 0;
 }
 
-namespace internal {
-
-inline std::vector<double> face_areas(const Mesh_geometry& g)
-{
-  std::vector<double> area(g.faces.size(), 0);
-  for(std::size_t f = 0; f < g.faces.size(); ++f) {
-    const auto& ids = g.faces[f];
-    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-      const auto& p0 = g.points[ids[0]];
-      const auto& p1 = g.points[ids[i]];
-      const auto& p2 = g.points[ids[i + 1]];
-      const double u[3] = {p1[0] - p0[0], p1[1] - p0[1], p1[2] - p0[2]}, w[3] = {p2[0] - p0[0], p2[1] - p0[1], p2[2] - p0[2]};
-      const double x = u[1] * w[2] - u[2] * w[1], y = u[2] * w[0] - u[0] * w[2], z = u[0] * w[1] - u[1] * w[0];
-      area[f] += std::sqrt(x * x + y * y + z * z) / 2;
-    }
-  }
-  return area;
-}
-
-} // namespace internal
-
 /// Face areas by face index, for `hamming_distance`.
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<double> face_areas(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())

@@ -82,6 +82,20 @@ struct Mesh_geometry
   }
 };
 
+/// Area of each face (a fan from its first vertex; 0 for fewer than 3 vertices).
+inline std::vector<double> face_areas(const Mesh_geometry& g)
+{
+  std::vector<double> area(g.faces.size(), 0.0);
+  for(std::size_t f = 0; f < g.faces.size(); ++f) {
+    const auto& ids = g.faces[f];
+    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+      const auto c = cross(sub(g.points[ids[i]], g.points[ids[0]]), sub(g.points[ids[i + 1]], g.points[ids[0]]));
+      area[f] += 0.5 * std::sqrt(dot3(c, c));
+    }
+  }
+  return area;
+}
+
 /// Fans every border cycle of `tm` from the centre of its border (the length-weighted mean of
 /// its edges' midpoints). Any patch closes the surface for a winding-number test; a fan is O(n),
 /// deterministic and never fails, unlike an optimal patch (O(n^3)) on the large holes of scans.

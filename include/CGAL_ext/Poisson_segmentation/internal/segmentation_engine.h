@@ -46,6 +46,7 @@ struct Segmentation_settings
   Refinement_parameters refinement;
   int ring = defaults::signature_ring;
   double gorelick_fraction = defaults::gorelick_fraction;
+  int consensus_grids = defaults::consensus_grids;
   bool verbose = defaults::verbose;
 };
 
@@ -81,6 +82,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
                                       defaults::core_face_selection_for(dp.strategy));
   s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
   s.gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
+  s.consensus_grids =
+      choose_parameter(get_parameter(np, internal_np::consensus_grids), defaults::consensus_grids_for(dp.strategy));
   s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
 
   if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
@@ -100,6 +103,10 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
     throw Invalid_input_error("the refinement band must be positive", "refinement_band");
   if(!(s.gorelick_fraction > 0 && s.gorelick_fraction < 1))
     throw Invalid_input_error("the Gorelick fraction must be in (0, 1)", "gorelick_fraction");
+  if(s.consensus_grids < 1 || s.consensus_grids > 15)
+    throw Invalid_input_error("the number of consensus grids must be in [1, 15], got " +
+                                  std::to_string(s.consensus_grids),
+                              "consensus_grids");
   return s;
 }
 

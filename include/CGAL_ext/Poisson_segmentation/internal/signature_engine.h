@@ -36,12 +36,30 @@ struct Poisson_signature_result
   Poisson_signature_statistics statistics;
 };
 
-template <typename TriangleMesh, typename NamedParameters>
-Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np)
+/// The `voxel_resolution` asked for.
+template <typename NamedParameters>
+int requested_resolution(const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  const int resolution = choose_parameter(get_parameter(np, internal_np::voxel_resolution), defaults::voxel_resolution);
+  return choose_parameter(get_parameter(np, internal_np::voxel_resolution), defaults::voxel_resolution);
+}
+
+/// What a grid of the consensus (see `consensus_grids`) changes in the named parameters.
+struct Grid_override
+{
+  int resolution = 0;    ///< voxels along the longest side; 0: `voxel_resolution`'s
+  int threads = -1;      ///< -1: `threads`'
+  bool quiet = false;    ///< no report, whatever `verbose` says
+};
+
+template <typename TriangleMesh, typename NamedParameters>
+Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np,
+                                                   const Grid_override& grid_override = Grid_override())
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const int resolution = grid_override.resolution > 0 ? grid_override.resolution : requested_resolution(np);
   const Voxelizer method = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
   const Poisson_solver solver = choose_parameter(get_parameter(np, internal_np::poisson_solver), defaults::poisson_solver);
   const double tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
@@ -55,9 +73,12 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
       choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
   const bool interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
                                              defaults::interpolated_signature_for(strategy));
-  const int requested_threads = choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
+  const int requested_threads = grid_override.threads >= 0
+                                    ? grid_override.threads
+                                    : choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
 
-  const Stage_reporter report(choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose));
+  const Stage_reporter report(!grid_override.quiet &&
+                              choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose));
   if(ring < 0)
     throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring), "signature_ring");
   if(requested_threads < 0)

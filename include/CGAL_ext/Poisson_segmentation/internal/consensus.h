@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Segmentations on several grids, one answer: each grid's decisions (Otsu's split, the exit
+// test, the stump rule) can flip on a small change of the geometry, so the labels kept are those
+// of the grid whose segmentation agrees best with all the others' (the medoid).
+
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CONSENSUS_H
+#define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CONSENSUS_H
+
+#include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
+#include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
+#include <CGAL_ext/Poisson_segmentation/internal/segmentation_engine.h>
+#include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+#include <CGAL_ext/Poisson_segmentation/statistics.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <exception>
+#include <sstream>
+#include <vector>
+
+namespace CGAL_ext {
+namespace internal {
+
+/// The resolutions of `grids` grids around `resolution`, the given one first, then by distance
+/// from it, lower first: steps of 1/16 of it (at least one voxel), as 64, 60, 68, 56, 72.
+inline std::vector<int> consensus_resolutions(int resolution, int grids)
+{
+  const int step = (std::max)(1, static_cast<int>(std::lround(resolution / 16.0)));
+  std::vector<int> r = {resolution};
+  for(int k = 1; static_cast<int>(r.size()) < grids; ++k) {
+    if(resolution - k * step >= 2) r.push_back(resolution - k * step);
+    if(static_cast<int>(r.size()) < grids) r.push_back(resolution + k * step);
+  }
+  return r;
+}
+
+/// 1 - Rand index between two labelings of the same faces, each pair of surface points counted
+/// by the product of their areas (so that a finer triangulation of a region does not weigh more).
+inline double labeling_disagreement(const std::vector<int>& a, const std::vector<int>& b, const std::vector<double>& area)
+{
+  const int ka = a.empty() ? 0 : *std::max_element(a.begin(), a.end()) + 1;
+  const int kb = b.empty() ? 0 : *std::max_element(b.begin(), b.end()) + 1;
+  std::vector<double> in_a(ka, 0.0), in_b(kb, 0.0), in_both(static_cast<std::size_t>(ka) * kb, 0.0);
+  double total = 0;
+  for(std::size_t f = 0; f < a.size(); ++f) {
+    in_a[a[f]] += area[f];
+    in_b[b[f]] += area[f];
+    in_both[static_cast<std::size_t>(a[f]) * kb + b[f]] += area[f];
+    total += area[f];
+  }
+  if(!(total > 0)) return 0;
+  double together_a = 0, together_b = 0, together_both = 0;
+  for(double x : in_a) together_a += x * x;
+  for(double x : in_b) together_b += x * x;
+  for(double x : in_both) together_both += x * x;
+  // Pairs together in one labeling and apart in the other.
+  return (together_a + together_b - 2 * together_both) / (total * total);
+}
+
+/// The labeling with the least total disagreement with the others (the first on ties).
+inline std::size_t medoid_labeling(const std::vector<std::vector<int>>& labelings, const std::vector<double>& area)
+{
+  const std::size_t k = labelings.size();
+  std::vector<double> cost(k, 0.0);
+  for(std::size_t i = 0; i < k; ++i)
+    for(std::size_t j = i + 1; j < k; ++j) {
+      const double d = labeling_disagreement(labelings[i], labelings[j], area);
+      cost[i] += d;
+      cost[j] += d;
+    }
+  return static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+}
+
+/// One grid's segmentation, with what it reports.
+struct Grid_segmentation
+{
+  int resolution = 0;
+  std::vector<int> label;
+  Poisson_segmentation_statistics statistics;
+  std::vector<Decomposition_step> log;
+  std::vector<Segmented_part> hierarchy;
+  std::exception_ptr failure;
+};
+
+/// The labels of `settings.consensus_grids` segmentations on grids around the requested
+/// resolution, `main` being the requested grid's signature: the medoid of those that succeeded.
+/// The requested grid's failure is rethrown; another grid's (a resolution too coarse for a
+/// thin shape, say) only takes it out of the vote. Statistics, log and hierarchy are the chosen
+/// grid's, with the requested grid's signature statistics.
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_signature_result& main,
+                                        const Segmentation_settings& settings, const NamedParameters& np,
+                                        Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
+                                        std::vector<Segmented_part>* hierarchy)
+{
+  const std::vector<int> resolutions = consensus_resolutions(requested_resolution(np), settings.consensus_grids);
+  std::vector<Grid_segmentation> grids(resolutions.size());
+  Segmentation_settings quiet = settings;
+  quiet.verbose = false;
+  const auto start = std::chrono::steady_clock::now();
+  // One grid per thread: the decomposition and the refinement, most of the time, are sequential.
+  for_each_range(grids.size(), main.statistics.threads, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for(std::size_t i = begin; i < end; ++i) {
+      Grid_segmentation& g = grids[i];
+      g.resolution = resolutions[i];
+      try {
+        Grid_override one;
+        one.resolution = g.resolution;
+        one.threads = 1;
+        one.quiet = true;
+        const Poisson_signature_result other = i == 0 ? Poisson_signature_result() : compute_poisson_signature(tm, np, one);
+        g.statistics.signature = main.statistics;
+        g.label = segment_components(tm, i == 0 ? main : other, i == 0 ? settings : quiet, np, g.statistics, &g.log,
+                                     &g.hierarchy);
+      } catch(...) {
+        g.failure = std::current_exception();
+      }
+    }
+  });
+  if(grids[0].failure) std::rethrow_exception(grids[0].failure);
+  // The vote is on the labels at the depth asked for (on the first level's parts alone it let a
+  // grid's extra part of a part through, and scored 0.177 on the PSB against 0.175), so runs with
+  // different `max_depth` may keep different grids: each output's hierarchy is still one grid's.
+  std::vector<std::size_t> voters;
+  std::vector<std::vector<int>> labelings;
+  for(std::size_t i = 0; i < grids.size(); ++i)
+    if(!grids[i].failure) {
+      voters.push_back(i);
+      labelings.push_back(grids[i].label);
+    }
+  const std::size_t chosen = medoid_labeling(labelings, face_areas(main.geometry));
+  Grid_segmentation& g = grids[voters[chosen]];
+  stats = g.statistics;
+  stats.consensus_grids = voters.size();
+  stats.consensus_resolution = g.resolution;
+  stats.seconds_consensus = seconds_since(start);
+  std::ostringstream votes;
+  for(std::size_t v = 0; v < voters.size(); ++v)
+    votes << (v ? ", " : "") << grids[voters[v]].resolution << ": " << grids[voters[v]].statistics.parts;
+  Stage_reporter(settings.verbose)("consensus: ", voters.size(), " grids voted (resolution: parts ", votes.str(),
+                                   "), the labels of resolution ", g.resolution, ", ", stats.seconds_consensus, " s");
+  if(log) *log = std::move(g.log);
+  if(hierarchy) *hierarchy = std::move(g.hierarchy);
+  return std::move(g.label);
+}
+
+} // namespace internal
+} // namespace CGAL_ext
+
+#endif // CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CONSENSUS_H
