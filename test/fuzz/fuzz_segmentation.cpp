@@ -54,8 +54,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     tools::build_mesh(in, triangles, "input");
     auto labels = in.mesh.add_property_map<tools::Mesh::Face_index, std::size_t>("f:label", 0).first;
     namespace P = CGAL_ext::parameters;
-    const std::size_t parts =
-        CGAL_ext::poisson_segmentation(in.mesh, labels, P::voxel_resolution(16) | P::memory_limit(2e8));
+    // Two grids, on one thread: the consensus's vote is covered at a fraction of five grids' cost
+    // (five ran 30 times fewer inputs per second).
+    const std::size_t parts = CGAL_ext::poisson_segmentation(
+        in.mesh, labels, P::voxel_resolution(16) | P::memory_limit(2e8) | P::consensus_grids(2) | P::threads(1));
     for(auto f : in.mesh.faces())
       if(labels[f] >= parts) __builtin_trap(); // labels must be 0..parts-1
   } catch(const CGAL_ext::Invalid_input_error&) {
