@@ -340,6 +340,60 @@ TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
   }
 }
 
+TEST(Segmentation, TheCutIsTheShortestContourInItsWindow)
+{
+  // Against a brute force: contours {f : dist(f) < r} of a search from a limb's tip measured
+  // from scratch, every one in the narrow windows, 150 spread over each wide one.
+  const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const std::size_t n = dual.number_of_faces();
+  const std::vector<char> remaining(n, 1);
+  CGAL_ext::internal::Geodesic_search search(dual);
+  search.run({0}, remaining);
+  const std::size_t far = search.settled().back();
+  search.run({far}, remaining);
+  const std::vector<std::size_t> order = search.settled();
+  const std::vector<double>& dist = search.distances();
+  std::vector<char> in_core(n, 0), inside(n, 0);
+  const std::size_t core = order[order.size() * 3 / 4];
+  in_core[core] = 1;
+  std::vector<std::array<double, 3>> edges; // the two faces' distances and the shared edge's length
+  for(std::size_t f = 0; f < n; ++f)
+    dual.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+      edges.push_back({{dist[f], dist[g], e.shared_edge_length}});
+    });
+  auto contour_length = [&](double r) {
+    double length = 0;
+    for(const auto& e : edges)
+      if(e[0] < r && !(e[1] < r)) length += e[2];
+    return length;
+  };
+  int moved = 0;
+  for(double fraction : {0.1, 0.3, 0.5, 0.7}) {
+    const double radius = dist[order[static_cast<std::size_t>(fraction * order.size())]];
+    for(double window : {0.0, 0.01, 0.1, 0.4}) {
+      const double lo = radius * (1 - window), hi = radius * (1 + window);
+      const double chosen = CGAL_ext::internal::shortest_contour_radius(dual, order, dist, remaining, in_core, radius,
+                                                                          lo, hi, inside);
+      std::vector<double> candidates;
+      for(std::size_t f : order)
+        if(dist[f] >= lo && dist[f] <= hi && dist[f] <= dist[core]) candidates.push_back(dist[f]);
+      const std::size_t step = (std::max)(std::size_t(1), candidates.size() / 150);
+      const double chosen_length = contour_length(chosen);
+      double best = contour_length(radius);
+      for(std::size_t i = 0; i < candidates.size(); i += step) best = (std::min)(best, contour_length(candidates[i]));
+      if(step == 1) EXPECT_NEAR(chosen_length, best, 1e-9 * best) << fraction << " " << window;
+      EXPECT_LE(chosen_length, best * (1 + 1e-9)) << fraction << " " << window;
+      EXPECT_TRUE(chosen >= lo && chosen <= (std::min)(hi, dist[core])) << fraction << " " << window;
+      if(window == 0.0) EXPECT_EQ(chosen, radius);
+      moved += chosen != radius;
+    }
+    EXPECT_TRUE(std::all_of(inside.begin(), inside.end(), [](char c) { return c == 0; }));
+  }
+  EXPECT_GT(moved, 0); // some window holds a shorter contour than the peak face's
+}
+
 TEST(Segmentation, SurfaceMeshAndPolyhedronAgree)
 {
   Mesh m;
@@ -449,6 +503,8 @@ TEST(Segmentation, BadParametersThrow)
   EXPECT_THROW(segment(m, P::max_part_fraction(0.0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::consensus_grids(0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::consensus_grids(16)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::cut_window(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::cut_window(0.95)), CGAL_ext::Invalid_input_error);
   // A ball has no limbs: one part.
   std::size_t parts = 0;
   segment(m, &parts);

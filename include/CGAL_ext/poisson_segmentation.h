@@ -93,6 +93,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{`CGAL_ext::Peak_face_rule`}
 ///     \cgalParamDefault{`Peak_face_rule::COUNT`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{cut_window}
+///     \cgalParamDescription{with `ALL_BRANCHES`: a branch's cut is the shortest geodesic contour around its far face among the radii within this fraction of the peak face's (the narrowest place nearby, before the refinement moves it onto the creases); 0 keeps the peak face's contour (the paper)}
+///     \cgalParamType{double, in [0, 0.9]}
+///     \cgalParamDefault{0.1}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{stump_boundary_ratio}
 ///     \cgalParamDescription{with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
 ///     \cgalParamType{double}

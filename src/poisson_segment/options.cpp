@@ -36,6 +36,8 @@ std::string usage_text()
     "  --part-exit-threshold T  w_diff needed to cut a part at levels 2 and deeper (default " << D::part_exit_threshold << ")\n"
     "  --core-region-slack S distances are measured from every face within 1 + S of the core\n"
     "                        face's distance to the deepest voxel (default " << D::core_region_slack << "; 0: the core face alone)\n"
+    "  --cut-window W        move each cut to the shortest contour around the far face within W\n"
+    "                        of the peak face's distance to it (default " << D::cut_window << "; 0: the peak face's)\n"
     "  --grids N             segment on N grids around --resolution (steps of 1/16 of it) and keep\n"
     "                        the labels that agree best with the others' (default " << D::consensus_grids << "; 1 with\n"
     "                        --strategy paper; 1: one grid, about 3x faster, less steady)\n"
@@ -191,6 +193,8 @@ Options parse(int argc, char** argv)
       o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
     } else if(a == "--grids") {
       o.grids = parse_number<int>(a, value(), 1, 15);
+    } else if(a == "--cut-window") {
+      o.cut_window = parse_number<double>(a, value(), -1e-300, 0.9 + 1e-12);
     } else if(a == "--core-region-slack") {
       o.core_region_slack = parse_number<double>(a, value(), -1e-300, 10 + 1e-12);
     } else if(a == "--obj") {
@@ -294,7 +298,7 @@ std::string message_with_flag(const std::exception& e)
       {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
       {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"},
       {"core_region_slack", "--core-region-slack"}, {"threads", "--threads"},
-      {"consensus_grids", "--grids"}};
+      {"consensus_grids", "--grids"},         {"cut_window", "--cut-window"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

@@ -128,6 +128,7 @@ enum part_exit_threshold_t { part_exit_threshold };
 enum segmentation_hierarchy_t { segmentation_hierarchy };
 enum threads_t { threads };
 enum consensus_grids_t { consensus_grids };
+enum cut_window_t { cut_window };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -194,6 +195,7 @@ CGAL_EXT_NAMED_PARAMETER(signature_map)
 CGAL_EXT_NAMED_PARAMETER(core_face_selection)
 CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
+CGAL_EXT_NAMED_PARAMETER(cut_window)
 CGAL_EXT_NAMED_PARAMETER(close_holes)
 CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
@@ -285,6 +287,10 @@ constexpr double min_part_size = 0.01;
 /// A branch cut next to an earlier part extends it when their shared boundary is at least this
 /// fraction of the branch's boundary with the main part (`ALL_BRANCHES` only).
 constexpr double stump_boundary_ratio = 0.25;
+/// A cut moves from the peak face's geodesic contour around the far face to the shortest contour
+/// whose radius is within this fraction of the peak face's (`ALL_BRANCHES` only; 0: the peak
+/// face's, the paper). Chosen on the PSB (README).
+constexpr double cut_window = 0.1;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;

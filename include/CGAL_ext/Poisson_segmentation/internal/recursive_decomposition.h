@@ -141,7 +141,46 @@ struct Decomposition_parameters
   std::size_t core_face = std::numeric_limits<std::size_t>::max();
   /// More faces from which geodesic distances are measured, with the core face (the core region).
   std::vector<std::size_t> core_region;
+  /// The cut may move from the peak face's contour (geodesic distance r_p from f_far) to the
+  /// shortest contour of radius within [r_p (1 - w), r_p (1 + w)] (`ALL_BRANCHES` only).
+  double cut_window = defaults::cut_window;
 };
+
+/// The radius r in [r_lo, r_hi] whose contour {f : dist(f) < r} is shortest: the least total
+/// length of the edges between it and the rest of `remaining` (the narrowest place, by the
+/// minima rule; the refinement then moves the cut onto the creases nearby). `order` are the
+/// faces by nondecreasing `dist` (a search's settled faces); the contour stops short of the
+/// core. Returns `radius` unless a contour is strictly shorter than its own. `inside` is a
+/// zeroed workspace, zeroed again on return.
+inline double shortest_contour_radius(const Dual_graph& d, const std::vector<std::size_t>& order,
+                                      const std::vector<double>& dist, const std::vector<char>& remaining,
+                                      const std::vector<char>& in_core, double radius, double r_lo, double r_hi,
+                                      std::vector<char>& inside)
+{
+  const double infinite = std::numeric_limits<double>::infinity();
+  double length = 0, best_length = infinite, best_radius = radius, length_at_radius = infinite;
+  std::size_t added = 0;
+  for(std::size_t i = 0; i <= order.size(); ++i) {
+    // The contour at r = dist(order[i]) holds the faces before i, all of smaller distance.
+    const double r = i < order.size() ? dist[order[i]] : infinite;
+    if(i == 0 || dist[order[i - 1]] < r) {
+      if(r >= r_lo && r <= r_hi && length < best_length) {
+        best_length = length;
+        best_radius = r;
+      }
+      if(r >= radius && length_at_radius == infinite) length_at_radius = length;
+    }
+    if(i == order.size() || r > r_hi || in_core[order[i]]) break;
+    const std::size_t f = order[i];
+    inside[f] = 1;
+    ++added;
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+      if(remaining[g]) length += inside[g] ? -e.shared_edge_length : e.shared_edge_length;
+    });
+  }
+  for(std::size_t i = 0; i < added; ++i) inside[order[i]] = 0;
+  return best_length < length_at_radius ? best_radius : radius;
+}
 
 /// The coarse decomposition of the faces with `in_component[f]` (one connected component):
 /// label 0 for the main part, 1, 2, ... for the parts in the order they were cut, -1 outside
@@ -175,6 +214,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     }
 
   Geodesic_search from_core(d), from_far(d);
+  const bool move_cut = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
+  std::vector<char> inside(move_cut ? n : 0, 0);
   // The settled faces from the far end (farthest first): the next far face is the first that
   // may still be one. Faces only stop being candidates between two searches from the core.
   std::size_t next_far = 0;
@@ -221,8 +262,13 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     // face within them is among the faces it reached.
     const std::size_t count_peak = path[split.peak_index(Peak_face_rule::COUNT)];
     const double reach = far_distance - (std::min)(from_core.distance(step.peak_face), from_core.distance(count_peak));
-    from_far.run({far}, remaining, reach * (1 + 1e-6) + 1e-12 * far_distance);
-    const double radius = from_far.distance(step.peak_face);
+    const double peak_radius = far_distance - from_core.distance(step.peak_face);
+    const double search_limit = (std::max)(reach, move_cut ? peak_radius * (1 + p.cut_window) : 0.0);
+    from_far.run({far}, remaining, search_limit * (1 + 1e-6) + 1e-12 * far_distance);
+    double radius = from_far.distance(step.peak_face);
+    if(move_cut)
+      radius = shortest_contour_radius(d, from_far.settled(), from_far.distances(), remaining, in_core, radius,
+                                       radius * (1 - p.cut_window), radius * (1 + p.cut_window), inside);
     // A branch given up reaches at least as far as the paper's peak face: with the last-high
     // rule a spike near the tip would otherwise give up a few faces per pass.
     const double give_up_radius = (std::max)(radius, from_far.distance(count_peak));

@@ -66,6 +66,7 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
   dp.stump_boundary_ratio =
       choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
   dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
+  dp.cut_window = choose_parameter(get_parameter(np, internal_np::cut_window), defaults::cut_window);
   s.min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
   s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), defaults::max_depth_for(dp.strategy));
   s.part_exit_threshold =
@@ -97,6 +98,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
                               "max_depth");
   if(!(s.min_part_size >= 0 && s.min_part_size < 1))
     throw Invalid_input_error("the minimum part size must be in [0, 1)", "min_part_size");
+  if(!(dp.cut_window >= 0 && dp.cut_window <= 0.9))
+    throw Invalid_input_error("the cut window must be in [0, 0.9]", "cut_window");
   if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
     throw Invalid_input_error("the largest part fraction must be in (0, 1]", "max_part_fraction");
   if(!(rp.band > 0) || !(rp.convex_weight >= 0))
