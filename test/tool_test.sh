@@ -174,6 +174,9 @@ for l in set(seg):
 fi
 check "depth 0" 2 "$tool" --depth 0
 check "part exit threshold out of range" 2 "$tool" --part-exit-threshold 2
+check "cut window out of range" 2 "$tool" --cut-window 1
+check "cut window 0: the peak face's contour" 0 "$tool" --cut-window 0 --grids 1 --seg "$work/w0.seg"
+expect "cut window 0: the torso and five limbs" test "$(sort -u "$work/w0.seg" | wc -l)" -eq 6
 check "hierarchy in batch mode" 2 "$tool" --hierarchy "$work/h.json" --output-dir "$work/batch" "$work/cube.off"
 check "--obj in batch mode" 2 "$tool" --obj "$work/h.obj" --output-dir "$work/batch" "$work/cube.off"
 check "batch obj and parts" 0 "$tool" --formats seg,obj,parts --output-dir "$work/batch" "$work/cube.off"

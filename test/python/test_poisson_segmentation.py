@@ -138,6 +138,8 @@ def test_bad_parameters(torso):
         ps.segment(v, f, voxel_resolution="high")
     with pytest.raises(ValueError, match="poisson_solver takes 'multigrid', 'cg', 'cholesky'"):
         ps.segment(v, f, poisson_solver="magic")
+    with pytest.raises(ValueError, match="the cut window must be in"):
+        ps.segment(v, f, cut_window=0.95)
     with pytest.raises(TypeError, match="unexpected keyword argument 'max_depth'"):
         ps.signature(v, f, max_depth=1)  # a segmentation parameter
     with pytest.raises(ValueError):
