@@ -12,12 +12,12 @@
 namespace tools {
 
 /// A colour per part label that tells neighbouring labels apart (golden-angle hues); label 0,
-/// the main part, is pale. Labels 8 apart get nearly the same hue, so each run of 8 labels
-/// alternates between bright and dark.
+/// the main part, is pale. Labels 8 apart would get nearly the same hue, so every other run of 8
+/// labels is turned half the circle.
 inline std::array<unsigned char, 3> label_colour(std::size_t label)
 {
-  const double h = std::fmod(label * 0.618033988749895, 1.0) * 6, s = label == 0 ? 0.25 : 0.65;
-  const double v = (label / 8) % 2 ? 0.7 : 0.95;
+  const double turn = (label / 8) % 2 ? 0.5 : 0.0;
+  const double h = std::fmod(label * 0.618033988749895 + turn, 1.0) * 6, s = label == 0 ? 0.25 : 0.65, v = 0.95;
   const int i = static_cast<int>(h) % 6;
   const double f = h - std::floor(h), p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   const double rgb[6][3] = {{v, t, p}, {q, v, p}, {p, v, t}, {p, q, v}, {t, p, v}, {v, p, q}};
