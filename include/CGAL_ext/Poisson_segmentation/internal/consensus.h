@@ -102,6 +102,10 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_si
   Segmentation_settings quiet = settings;
   quiet.verbose = false;
   const auto start = std::chrono::steady_clock::now();
+  // The grids differ only in the signature: the mesh's geometry, read in the same frame by each,
+  // and so its dual graph are the same for all of them.
+  const Dual_graph dual = build_dual_graph(tm, main.geometry, np, main.statistics.threads);
+  const double seconds_dual_graph = seconds_since(start);
   // One grid per thread: the decomposition and the refinement, most of the time, are sequential.
   for_each_range(grids.size(), main.statistics.threads, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
     for(std::size_t i = begin; i < end; ++i) {
@@ -115,7 +119,8 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_si
         const Poisson_signature_result other = i == 0 ? Poisson_signature_result() : compute_poisson_signature(tm, np, one);
         g.statistics.signature = main.statistics;
         g.label = segment_components(tm, i == 0 ? main : other, i == 0 ? settings : quiet, np, g.statistics, &g.log,
-                                     &g.hierarchy);
+                                     &g.hierarchy, &dual);
+        g.statistics.seconds_dual_graph += seconds_dual_graph;
       } catch(...) {
         g.failure = std::current_exception();
       }

@@ -205,15 +205,19 @@ inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g
 
 // The labels by face index, every component segmented on its own; labels of different
 // components are disjoint, components numbered largest first, the main part first in each.
+// `prebuilt` is the dual graph of `r.geometry` when the caller has it (it does not depend on
+// the grid); otherwise it is built here.
 template <typename TriangleMesh, typename NamedParameters>
 std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signature_result& r,
                                     const Segmentation_settings& s, const NamedParameters& np,
                                     Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
-                                    std::vector<Segmented_part>* hierarchy)
+                                    std::vector<Segmented_part>* hierarchy, const Dual_graph* prebuilt = nullptr)
 {
   const Stage_reporter report(s.verbose);
   auto start = std::chrono::steady_clock::now();
-  const Dual_graph dual = build_dual_graph(tm, r.geometry, np, r.statistics.threads);
+  Dual_graph built;
+  if(prebuilt == nullptr) built = build_dual_graph(tm, r.geometry, np, r.statistics.threads);
+  const Dual_graph& dual = prebuilt ? *prebuilt : built;
   const std::size_t n = dual.number_of_faces();
   std::vector<char> real_face(n);
   for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry.faces[f].size() >= 3;
