@@ -58,7 +58,7 @@ const char* const usage_text =
     "  --max-part-fraction F, --edge-length-weighting, --last-high-peak,\n"
     "  --core max-signature|deepest-voxel, --stump-ratio R, --mesh-axes, --voxel-maximum,\n"
     "  --depth N, --part-exit-threshold T, --core-region-slack S, --grids N,\n"
-    "  --cut-window W\n"
+    "  --cut-window W, --concave-share S\n"
     "                        parameters of poisson and paper (defaults: the library's)\n";
 
 const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
@@ -84,6 +84,7 @@ struct Options
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   int grids = 0; // 0: the strategy's default
   double cut_window = CGAL_ext::defaults::cut_window;
+  double concave_share = CGAL_ext::defaults::concave_cut_share;
 };
 
 std::vector<std::string> split(const std::string& s, char sep)
@@ -162,7 +163,7 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
             P::stump_boundary_ratio(o.stump_ratio) |
             P::max_depth(o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(strategy)) |
             P::part_exit_threshold(o.part_exit_threshold) | P::core_region_slack(o.core_region_slack) |
-            P::cut_window(o.cut_window) |
+            P::cut_window(o.cut_window) | P::concave_cut_share(o.concave_share) |
             P::consensus_grids(o.grids > 0 ? o.grids : CGAL_ext::defaults::consensus_grids_for(strategy)) |
             P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
@@ -239,6 +240,7 @@ int main(int argc, char** argv)
       else if(a == "--core-region-slack") o.core_region_slack = std::stod(value());
       else if(a == "--grids") o.grids = std::stoi(value());
       else if(a == "--cut-window") o.cut_window = std::stod(value());
+      else if(a == "--concave-share") o.concave_share = std::stod(value());
       else throw std::runtime_error("unknown option " + a);
     }
     if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");

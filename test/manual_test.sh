@@ -16,7 +16,7 @@ reference="$html/group__PkgPoissonSegmentationRef.html"
 for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ring principal_frame interpolated_signature \
          maximum_voxels close_holes \
          memory_limit verbose statistics segmentation_method decomposition_strategy exit_threshold \
-         core_face_selection peak_face_rule stump_boundary_ratio max_depth part_exit_threshold segmentation_hierarchy core_region_slack consensus_grids cut_window \
+         core_face_selection peak_face_rule stump_boundary_ratio max_depth part_exit_threshold segmentation_hierarchy core_region_slack consensus_grids cut_window concave_cut_share \
          min_part_size max_part_fraction refine_boundaries \
          refinement_band refinement_convex_weight refinement_edge_length_weighting gorelick_fraction \
          segmentation_statistics signature_map decomposition_log vertex_point_map; do

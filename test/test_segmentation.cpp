@@ -214,6 +214,39 @@ TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
   EXPECT_GT(failed, 1u);
 }
 
+TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
+{
+  // An ellipsoid's ends have a low signature, so w_diff alone cuts them off; but every edge of
+  // a convex shape folds outwards, so no cut can lie on a concave crease.
+  const Mesh m = transformed(to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 4)),
+                             Kernel::Aff_transformation_3(1, 0, 0, 0, 1, 0, 0, 0, 3));
+  std::size_t without_test = 0, with_test = 0;
+  segment(m, P::concave_cut_share(0.0), &without_test);
+  EXPECT_GT(without_test, 1u);
+  std::vector<CGAL_ext::Decomposition_step> log;
+  segment(m, P::decomposition_log(&log), &with_test);
+  EXPECT_EQ(with_test, 1u);
+  std::size_t judged = 0;
+  for(const auto& step : log) {
+    EXPECT_FALSE(step.cut);
+    if(step.concave_share < 0) continue;
+    ++judged;
+    EXPECT_LT(step.concave_share, CGAL_ext::defaults::concave_cut_share);
+    EXPECT_STREQ(step.reason, "the cut lies on no concave crease");
+  }
+  EXPECT_GT(judged, 0u);
+  // The generated torso's limbs meet it at concave creases: every first-level cut passes.
+  const Mesh torso = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
+  log.clear();
+  segment(torso, P::decomposition_log(&log) | P::max_depth(1) | P::consensus_grids(1));
+  std::size_t cuts = 0;
+  for(const auto& step : log) {
+    cuts += step.cut;
+    if(step.cut && step.extends_part == 0) EXPECT_GE(step.concave_share, CGAL_ext::defaults::concave_cut_share);
+  }
+  EXPECT_GE(cuts, 4u);
+}
+
 TEST(Segmentation, ConsistentUnderRigidMotionScaleAndShear)
 {
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5));
@@ -414,8 +447,12 @@ TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
 {
   auto big = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   auto small = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2));
-  const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), &k); return k; }();
-  const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), &k); return k; }();
+  // The soup has one grid, coarser on the small shape than its own: its limbs' coarse cuts land
+  // farther from the junctions, beyond the reach of the crease test's refinement band, which
+  // then refuses them. The test is of the components' bookkeeping, so it is made without it.
+  const auto no_crease_test = P::concave_cut_share(0.0);
+  const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), no_crease_test, &k); return k; }();
+  const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), no_crease_test, &k); return k; }();
   // The small shape, shrunk and moved away, after the big one in the same soup.
   tools::Triangle_soup both = big;
   const std::size_t offset = both.points.size();
@@ -423,7 +460,7 @@ TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
   for(const auto& t : small.triangles) both.triangles.push_back({{t[0] + offset, t[1] + offset, t[2] + offset}});
   CGAL_ext::Poisson_segmentation_statistics stats;
   std::size_t parts = 0;
-  const auto labels = segment(to_mesh(both), P::segmentation_statistics(&stats), &parts);
+  const auto labels = segment(to_mesh(both), P::segmentation_statistics(&stats) | no_crease_test, &parts);
   EXPECT_EQ(stats.components, 2u);
   EXPECT_EQ(parts, alone_big + alone_small);
   ASSERT_EQ(stats.main_part_labels.size(), 2u);
@@ -505,6 +542,8 @@ TEST(Segmentation, BadParametersThrow)
   EXPECT_THROW(segment(m, P::consensus_grids(16)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::cut_window(-0.1)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::cut_window(0.95)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::concave_cut_share(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::concave_cut_share(1.5)), CGAL_ext::Invalid_input_error);
   // A ball has no limbs: one part.
   std::size_t parts = 0;
   segment(m, &parts);

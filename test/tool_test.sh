@@ -175,6 +175,7 @@ fi
 check "depth 0" 2 "$tool" --depth 0
 check "part exit threshold out of range" 2 "$tool" --part-exit-threshold 2
 check "cut window out of range" 2 "$tool" --cut-window 1
+check "concave share out of range" 2 "$tool" --concave-share 1.5
 check "cut window 0: the peak face's contour" 0 "$tool" --cut-window 0 --grids 1 --seg "$work/w0.seg"
 expect "cut window 0: the torso and five limbs" test "$(sort -u "$work/w0.seg" | wc -l)" -eq 6
 check "hierarchy in batch mode" 2 "$tool" --hierarchy "$work/h.json" --output-dir "$work/batch" "$work/cube.off"

@@ -98,6 +98,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{double, in [0, 0.9]}
 ///     \cgalParamDefault{0.1}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{concave_cut_share}
+///     \cgalParamDescription{with `ALL_BRANCHES`: a cut is kept only when, once the graph cut has refined it against the main part, at least this share of its boundary (by length) lies on concave creases: edges folded inwards by more than 5 degrees on the mesh denoised by six pairs of Taubin's steps along the normals (the minima rule); a refused branch stays in the main part and the search goes on to the next far face; 0 turns the test off (the paper)}
+///     \cgalParamType{double, in [0, 1]}
+///     \cgalParamDefault{0.3}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{stump_boundary_ratio}
 ///     \cgalParamDescription{with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
 ///     \cgalParamType{double}

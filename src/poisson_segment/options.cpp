@@ -38,6 +38,8 @@ std::string usage_text()
     "                        face's distance to the deepest voxel (default " << D::core_region_slack << "; 0: the core face alone)\n"
     "  --cut-window W        move each cut to the shortest contour around the far face within W\n"
     "                        of the peak face's distance to it (default " << D::cut_window << "; 0: the peak face's)\n"
+    "  --concave-share S     keep a cut only if S of its refined boundary lies on concave creases\n"
+    "                        (edges folded inwards by more than " << D::concave_crease_degrees << " degrees) (default " << D::concave_cut_share << "; 0: no test)\n"
     "  --grids N             segment on N grids around --resolution (steps of 1/16 of it) and keep\n"
     "                        the labels that agree best with the others' (default " << D::consensus_grids << "; 1 with\n"
     "                        --strategy paper; 1: one grid, about 3x faster, less steady)\n"
@@ -193,6 +195,8 @@ Options parse(int argc, char** argv)
       o.part_exit_threshold = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
     } else if(a == "--grids") {
       o.grids = parse_number<int>(a, value(), 1, 15);
+    } else if(a == "--concave-share") {
+      o.concave_share = parse_number<double>(a, value(), -1e-300, 1 + 1e-12);
     } else if(a == "--cut-window") {
       o.cut_window = parse_number<double>(a, value(), -1e-300, 0.9 + 1e-12);
     } else if(a == "--core-region-slack") {
@@ -298,7 +302,8 @@ std::string message_with_flag(const std::exception& e)
       {"min_part_size", "--min-part-size"},    {"refinement_band", "--band"},
       {"max_depth", "--depth"},                {"part_exit_threshold", "--part-exit-threshold"},
       {"core_region_slack", "--core-region-slack"}, {"threads", "--threads"},
-      {"consensus_grids", "--grids"},         {"cut_window", "--cut-window"}};
+      {"consensus_grids", "--grids"},         {"cut_window", "--cut-window"},
+      {"concave_cut_share", "--concave-share"}};
   const auto* invalid = dynamic_cast<const CGAL_ext::Invalid_input_error*>(&e);
   if(invalid == nullptr) return e.what();
   const auto found = flag.find(invalid->parameter());

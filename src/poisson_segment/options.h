@@ -45,6 +45,7 @@ struct Options
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   double cut_window = CGAL_ext::defaults::cut_window;
+  double concave_share = CGAL_ext::defaults::concave_cut_share;
   std::string hierarchy_file;
   std::string obj_file;  // a group per part
   std::string parts_dir; // each part as its own mesh

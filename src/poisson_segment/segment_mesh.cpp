@@ -58,7 +58,7 @@ Mesh_result segment_mesh(const Options& o)
               P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
               P::max_depth(max_depth(o)) | P::part_exit_threshold(o.part_exit_threshold) |
               P::core_region_slack(o.core_region_slack) | P::consensus_grids(consensus_grids(o)) |
-              P::cut_window(o.cut_window) |
+              P::cut_window(o.cut_window) | P::concave_cut_share(o.concave_share) |
               P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats) |
               P::signature_map(signature_map));
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];

@@ -44,6 +44,7 @@ struct Parameters
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   double cut_window = CGAL_ext::defaults::cut_window;
+  double concave_cut_share = CGAL_ext::defaults::concave_cut_share;
   double min_part_size = CGAL_ext::defaults::min_part_size;
   bool refine_boundaries = CGAL_ext::defaults::refine_boundaries;
   double refinement_band = CGAL_ext::defaults::refinement_band;
@@ -201,7 +202,7 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
             P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
             P::consensus_grids(p.consensus_grids.value_or(CGAL_ext::defaults::consensus_grids_for(s))) |
             P::part_exit_threshold(p.part_exit_threshold) | P::core_region_slack(p.core_region_slack) |
-            P::cut_window(p.cut_window) | P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
+            P::cut_window(p.cut_window) | P::concave_cut_share(p.concave_cut_share) | P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
             P::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
             P::segmentation_hierarchy(&hierarchy));
     std::vector<std::size_t> triangle_label(in.mesh.number_of_faces());
@@ -333,6 +334,7 @@ Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
     else if(segmentation && key == "part_exit_threshold") as(p.part_exit_threshold);
     else if(segmentation && key == "core_region_slack") as(p.core_region_slack);
     else if(segmentation && key == "cut_window") as(p.cut_window);
+    else if(segmentation && key == "concave_cut_share") as(p.concave_cut_share);
     else if(segmentation && key == "min_part_size") as(p.min_part_size);
     else if(segmentation && key == "refine_boundaries") as(p.refine_boundaries);
     else if(segmentation && key == "refinement_band") as(p.refinement_band);
@@ -374,7 +376,7 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "solver_tolerance, signature_ring, principal_frame, interpolated_signature, close_holes,\n"
       "memory_limit (bytes), threads (0: every core), segmentation_method='recursive_poisson'|'gorelick',\n"
       "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
-      "core_region_slack, cut_window, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
+      "core_region_slack, cut_window, concave_cut_share, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
       "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"
       "w_diff, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"
       "input with the library's message.");

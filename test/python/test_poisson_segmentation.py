@@ -140,6 +140,8 @@ def test_bad_parameters(torso):
         ps.segment(v, f, poisson_solver="magic")
     with pytest.raises(ValueError, match="the cut window must be in"):
         ps.segment(v, f, cut_window=0.95)
+    with pytest.raises(ValueError, match="the concave share of a cut must be in"):
+        ps.segment(v, f, concave_cut_share=1.5)
     with pytest.raises(TypeError, match="unexpected keyword argument 'max_depth'"):
         ps.signature(v, f, max_depth=1)  # a segmentation parameter
     with pytest.raises(ValueError):

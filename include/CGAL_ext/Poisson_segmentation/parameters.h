@@ -129,6 +129,7 @@ enum segmentation_hierarchy_t { segmentation_hierarchy };
 enum threads_t { threads };
 enum consensus_grids_t { consensus_grids };
 enum cut_window_t { cut_window };
+enum concave_cut_share_t { concave_cut_share };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -196,6 +197,7 @@ CGAL_EXT_NAMED_PARAMETER(core_face_selection)
 CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
 CGAL_EXT_NAMED_PARAMETER(cut_window)
+CGAL_EXT_NAMED_PARAMETER(concave_cut_share)
 CGAL_EXT_NAMED_PARAMETER(close_holes)
 CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
@@ -291,6 +293,14 @@ constexpr double stump_boundary_ratio = 0.25;
 /// whose radius is within this fraction of the peak face's (`ALL_BRANCHES` only; 0: the peak
 /// face's, the paper). Chosen on the PSB (README).
 constexpr double cut_window = 0.1;
+/// A cut is kept only when at least this share of its boundary, once refined, lies on concave
+/// creases (`ALL_BRANCHES` only; 0: no test, the paper). Chosen on the PSB (README).
+constexpr double concave_cut_share = 0.3;
+/// An edge is a concave crease when its faces fold inwards by more than this many degrees on the
+/// mesh denoised by this many pairs of Taubin's steps along the normals (vertex noise far below
+/// the features would otherwise crease every flat face).
+constexpr double concave_crease_degrees = 5;
+constexpr int crease_denoising_steps = 6;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;

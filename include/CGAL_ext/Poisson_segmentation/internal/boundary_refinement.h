@@ -40,6 +40,24 @@ inline double crease_cost(const Dual_edge& e, double convex_weight)
   return (e.concave ? 1.0 : convex_weight) * (1 - e.cos_angle);
 }
 
+/// The share, by length, of the boundary of label `part` with the other labelled faces that
+/// lies on concave edges folded by more than `crease_degrees`, on the denoised surface (see
+/// `Dual_edge`); 1 for a part without boundary.
+inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>& label, int part, double crease_degrees)
+{
+  const double cos_crease = std::cos(crease_degrees * 3.14159265358979323846 / 180);
+  double total = 0, concave = 0;
+  for(std::size_t f = 0; f < label.size(); ++f) {
+    if(label[f] != part) continue;
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+      if(label[g] < 0 || label[g] == part) return;
+      total += e.shared_edge_length;
+      if(e.denoised_concave && e.denoised_cos_angle < cos_crease) concave += e.shared_edge_length;
+    });
+  }
+  return total > 0 ? concave / total : 1.0;
+}
+
 /// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
 /// other parts are left alone. `search` is a workspace on `d`. Returns what was done.
 inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,

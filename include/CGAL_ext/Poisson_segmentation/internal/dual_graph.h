@@ -7,6 +7,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -16,6 +17,7 @@
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/two_bit_color_map.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -34,6 +36,8 @@ struct Dual_edge
   double shared_edge_length = 0; ///< length of the mesh edge they share
   double cos_angle = 1;          ///< cosine of the angle between the face normals
   bool concave = false;          ///< the faces fold inwards at the shared edge
+  bool denoised_concave = false; ///< `concave` on the denoised surface (`denoised_points`)
+  float denoised_cos_angle = 1;  ///< `cos_angle` there
 };
 
 /// The dual graph of a mesh by face index, with per-face centroid, unit normal and area.
@@ -81,6 +85,61 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
       for(double& c : normal[f]) c = -c;
 }
 
+/// The points after `iterations` pairs of Taubin's steps (lambda 0.5, mu -0.53, each towards the
+/// mean of the vertex's neighbours along its polygons' edges), each step along the vertex's
+/// normal only: a low-pass filter that removes noise along the normals and keeps a flat face
+/// flat however irregular its triangles (free steps drift along the surface and fold CAD faces
+/// into false creases). The creases judged by the crease test are this surface's.
+inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations)
+{
+  std::vector<std::array<double, 3>> p = g.points;
+  if(iterations <= 0) return p;
+  const std::size_t m = p.size();
+  // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
+  std::vector<std::size_t> first(m + 1, 0), neighbour;
+  for(const auto& ids : g.faces)
+    if(ids.size() >= 3)
+      for(std::size_t v : ids) first[v + 1] += 2;
+  for(std::size_t v = 0; v < m; ++v) first[v + 1] += first[v];
+  neighbour.resize(first[m]);
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  std::vector<std::array<double, 3>> normal(m, {{0, 0, 0}});
+  for(const auto& ids : g.faces) {
+    if(ids.size() < 3) continue;
+    for(std::size_t i = 0; i < ids.size(); ++i) {
+      neighbour[fill[ids[i]]++] = ids[(i + 1) % ids.size()];
+      neighbour[fill[ids[i]]++] = ids[(i + ids.size() - 1) % ids.size()];
+    }
+    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+      const auto t = cross(sub(p[ids[i]], p[ids[0]]), sub(p[ids[i + 1]], p[ids[0]]));
+      for(std::size_t v : ids)
+        for(int a = 0; a < 3; ++a) normal[v][a] += t[a];
+    }
+  }
+  for(auto& n : normal) {
+    const double len = std::sqrt(dot3(n, n));
+    if(len > 0)
+      for(double& c : n) c /= len;
+  }
+  std::vector<std::array<double, 3>> next(m);
+  for(int step = 0; step < 2 * iterations; ++step) {
+    const double factor = step % 2 == 0 ? 0.5 : -0.53;
+    for(std::size_t v = 0; v < m; ++v) {
+      next[v] = p[v];
+      if(first[v] == first[v + 1]) continue;
+      std::array<double, 3> mean = {{0, 0, 0}};
+      for(std::size_t k = first[v]; k < first[v + 1]; ++k)
+        for(int a = 0; a < 3; ++a) mean[a] += p[neighbour[k]][a];
+      const double count = static_cast<double>(first[v + 1] - first[v]);
+      double along = 0;
+      for(int a = 0; a < 3; ++a) along += (mean[a] / count - p[v][a]) * normal[v][a];
+      for(int a = 0; a < 3; ++a) next[v][a] += factor * along * normal[v][a];
+    }
+    p.swap(next);
+  }
+  return p;
+}
+
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented.
@@ -119,6 +178,34 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
 
   orient_normals_outwards(geometry, d.normal);
 
+  // The same faces on the denoised surface, each normal turned as the face's own.
+  const std::vector<std::array<double, 3>> denoised = denoised_points(geometry, defaults::crease_denoising_steps);
+  std::vector<std::array<double, 3>> denoised_centroid(n, {{0, 0, 0}}), denoised_normal(n, {{0, 0, 0}});
+  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for(std::size_t f = begin; f < end; ++f) {
+      const auto& ids = geometry.faces[f];
+      if(ids.size() < 3) continue;
+      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}}, raw = {{0, 0, 0}};
+      for(std::size_t v : ids)
+        for(int a = 0; a < 3; ++a) c[a] += denoised[v][a] / ids.size();
+      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+        const auto t = cross(sub(denoised[ids[i]], denoised[ids[0]]), sub(denoised[ids[i + 1]], denoised[ids[0]]));
+        const auto o = cross(sub(geometry.points[ids[i]], geometry.points[ids[0]]),
+                             sub(geometry.points[ids[i + 1]], geometry.points[ids[0]]));
+        for(int a = 0; a < 3; ++a) {
+          nrm[a] += t[a];
+          raw[a] += o[a];
+        }
+      }
+      const double len = std::sqrt(dot3(nrm, nrm));
+      const double sign = dot3(raw, d.normal[f]) < 0 ? -1.0 : 1.0;
+      if(len > 0)
+        for(int a = 0; a < 3; ++a) nrm[a] *= sign / len;
+      denoised_centroid[f] = c;
+      denoised_normal[f] = nrm;
+    }
+  });
+
   // The edges face by face, in the faces' order: each range of faces counts its edges, then
   // writes them at its offset (no copy of the lists, which set the peak memory here).
   using Face = typename boost::graph_traits<TriangleMesh>::face_descriptor;
@@ -156,6 +243,9 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
       e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
       // The neighbour's centroid above this face's plane: the surface folds inwards.
       e.concave = dot3(d.normal[fi], sub(d.centroid[gi], d.centroid[fi])) > 0;
+      e.denoised_cos_angle =
+          static_cast<float>((std::max)(-1.0, (std::min)(1.0, dot3(denoised_normal[fi], denoised_normal[gi]))));
+      e.denoised_concave = dot3(denoised_normal[fi], sub(denoised_centroid[gi], denoised_centroid[fi])) > 0;
       ends[k++] = {fi, gi};
     });
   });

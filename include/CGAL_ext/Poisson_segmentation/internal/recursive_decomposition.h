@@ -5,6 +5,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_RECURSIVE_DECOMPOSITION_H
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_RECURSIVE_DECOMPOSITION_H
 
+#include <CGAL_ext/Poisson_segmentation/internal/boundary_refinement.h>
 #include <CGAL_ext/Poisson_segmentation/internal/core_face.h>
 #include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
@@ -144,6 +145,10 @@ struct Decomposition_parameters
   /// The cut may move from the peak face's contour (geodesic distance r_p from f_far) to the
   /// shortest contour of radius within [r_p (1 - w), r_p (1 + w)] (`ALL_BRANCHES` only).
   double cut_window = defaults::cut_window;
+  /// A cut is kept only when, refined against the main part, at least this share of its
+  /// boundary lies on concave creases (`ALL_BRANCHES` only; 0: no test).
+  double min_concave_share = defaults::concave_cut_share;
+  Refinement_parameters refinement; ///< of the refinement the crease test makes
 };
 
 /// The radius r in [r_lo, r_hi] whose contour {f : dist(f) < r} is shortest: the least total
@@ -221,6 +226,9 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   std::size_t next_far = 0;
   bool core_distances_valid = false;
   std::vector<char> in_branch(n, 0);
+  const bool test_creases = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.min_concave_share > 0;
+  std::vector<int> trial;
+  Geodesic_search crease_search(d);
   int parts = 0;
   for(;;) {
     if(!core_distances_valid) {
@@ -303,6 +311,21 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
         });
       for(std::size_t f : branch) in_branch[f] = 0;
       if(with_part < p.stump_boundary_ratio * with_rest) stump_of = 0;
+    }
+    // By the minima rule people cut at concave creases: a cut that the refinement cannot move
+    // onto one (through a smooth wall, along a box's convex edges) makes no part, and the search
+    // goes on to the next far face (not in the paper's strategy). A stump's extension is not
+    // judged: its cut continues the part's.
+    if(accept && stump_of == 0 && test_creases) {
+      trial = label;
+      const int tentative = parts + 1;
+      for(std::size_t f : branch) trial[f] = tentative;
+      refine_part_boundary(d, trial, tentative, p.refinement, crease_search);
+      step.concave_share = concave_boundary_share(d, trial, tentative, defaults::concave_crease_degrees);
+      if(step.concave_share < p.min_concave_share) {
+        accept = false;
+        step.reason = "the cut lies on no concave crease";
+      }
     }
     step.cut = accept;
     step.extends_part = stump_of;

@@ -67,6 +67,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
   dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
   dp.cut_window = choose_parameter(get_parameter(np, internal_np::cut_window), defaults::cut_window);
+  dp.min_concave_share =
+      choose_parameter(get_parameter(np, internal_np::concave_cut_share), defaults::concave_cut_share);
   s.min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
   s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), defaults::max_depth_for(dp.strategy));
   s.part_exit_threshold =
@@ -79,6 +81,7 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
   rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
                                               defaults::refinement_edge_length_weighting);
+  dp.refinement = rp; // the crease test refines each cut it judges
   s.core_selection = choose_parameter(get_parameter(np, internal_np::core_face_selection),
                                       defaults::core_face_selection_for(dp.strategy));
   s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
@@ -100,6 +103,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
     throw Invalid_input_error("the minimum part size must be in [0, 1)", "min_part_size");
   if(!(dp.cut_window >= 0 && dp.cut_window <= 0.9))
     throw Invalid_input_error("the cut window must be in [0, 0.9]", "cut_window");
+  if(!(dp.min_concave_share >= 0 && dp.min_concave_share <= 1))
+    throw Invalid_input_error("the concave share of a cut must be in [0, 1]", "concave_cut_share");
   if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
     throw Invalid_input_error("the largest part fraction must be in (0, 1]", "max_part_fraction");
   if(!(rp.band > 0) || !(rp.convex_weight >= 0))
