@@ -449,8 +449,9 @@ TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
   auto small = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(2));
   // The soup has one grid, coarser on the small shape than its own: its limbs' coarse cuts land
   // farther from the junctions, beyond the reach of the crease test's refinement band, which
-  // then refuses them. The test is of the components' bookkeeping, so it is made without it.
-  const auto no_crease_test = P::concave_cut_share(0.0);
+  // then refuses them. The test is of the components' bookkeeping, so it is made without it, at
+  // the exit thresholds chosen for w_diff alone (the lower defaults rely on the crease test).
+  const auto no_crease_test = P::concave_cut_share(0.0) | P::exit_threshold(0.3) | P::part_exit_threshold(0.6);
   const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), no_crease_test, &k); return k; }();
   const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), no_crease_test, &k); return k; }();
   // The small shape, shrunk and moved away, after the big one in the same soup.

@@ -241,8 +241,10 @@ constexpr bool interpolated_signature = true;
 /// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
 /// refuses them with `Invalid_input_error`.
 constexpr bool close_holes = true;
-/// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README).
-constexpr double exit_threshold = 0.3;
+/// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README)
+/// together with the crease test (`concave_cut_share`), which refuses the weak cuts a threshold
+/// this low lets through where they lie on no concave crease (0.3 without the test).
+constexpr double exit_threshold = 0.25;
 /// The core face of the package's strategy: robust to junction spikes (README).
 constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
 /// With `NEAREST_TO_DEEPEST_VOXEL`, a positive value measures geodesic distances from every face
@@ -280,10 +282,12 @@ constexpr int max_depth_for(Decomposition_strategy strategy)
 {
   return strategy == Decomposition_strategy::PAPER ? 1 : max_depth;
 }
-/// The exit threshold within a part (levels 2 and deeper). Within a limb of even thickness the
-/// signature still falls from the junction to the tip (w_diff up to 0.55 on the generated
-/// shapes, which have no parts of parts), so a part is cut again only above that.
-constexpr double part_exit_threshold = 0.6;
+/// The exit threshold within a part (levels 2 and deeper), stricter than the component's: within
+/// a limb of even thickness the signature still falls from the junction to the tip (w_diff up to
+/// 0.55 on the generated shapes, which have no parts of parts). Such a cut lies on no concave
+/// crease and the crease test refuses it (the generated shapes' test checks that their limbs stay
+/// whole); without the test (`concave_cut_share` 0) 0.6 is needed.
+constexpr double part_exit_threshold = 0.4;
 /// Parts with fewer faces than this fraction of their connected component are merged back.
 constexpr double min_part_size = 0.01;
 /// A branch cut next to an earlier part extends it when their shared boundary is at least this
