@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -42,12 +43,13 @@ inline double crease_cost(const Dual_edge& e, double convex_weight)
 
 /// The share, by length, of the boundary of label `part` with the other labelled faces that
 /// lies on concave edges folded by more than `crease_degrees`, on the denoised surface (see
-/// `Dual_edge`); 1 for a part without boundary.
-inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>& label, int part, double crease_degrees)
+/// `Dual_edge`); 1 for a part without boundary. `faces` (by index) hold every face of the part.
+inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>& label, int part,
+                                     const std::vector<std::size_t>& faces, double crease_degrees)
 {
   const double cos_crease = std::cos(crease_degrees * 3.14159265358979323846 / 180);
   double total = 0, concave = 0;
-  for(std::size_t f = 0; f < label.size(); ++f) {
+  for(std::size_t f : faces) {
     if(label[f] != part) continue;
     d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
       if(label[g] < 0 || label[g] == part) return;
@@ -58,44 +60,46 @@ inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>
   return total > 0 ? concave / total : 1.0;
 }
 
-/// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
-/// other parts are left alone. `search` is a workspace on `d`. Returns what was done.
-inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,
-                                              const Refinement_parameters& p, Geodesic_search& search)
+/// What a refinement works on: the part and the main part (`region`), the faces on the boundary
+/// between them (by index), the part's area and each side's face count (0: the main part, 1:
+/// the part).
+struct Refinement_region
+{
+  const std::vector<char>* region = nullptr;
+  std::vector<std::size_t> boundary;
+  double part_area = 0;
+  std::size_t faces[2] = {0, 0};
+};
+
+/// Refines the boundary of part `part` within `r` (see `refine_part_boundary`). `node` is a
+/// workspace of one entry per face, all -1, and left so; the band's faces, by index, are
+/// appended to `band_faces` when given.
+inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>& label, int part,
+                                          const Refinement_region& r, const Refinement_parameters& p,
+                                          Geodesic_search& search, std::vector<long>& node,
+                                          std::vector<std::size_t>* band_faces = nullptr)
 {
   Refinement_report report;
   report.part = part;
   const std::size_t n = d.number_of_faces();
-  std::vector<char> region(n, 0); // the part and the main part
-  std::vector<std::size_t> boundary;
-  double part_area = 0;
-  for(std::size_t f = 0; f < n; ++f) {
-    if(label[f] != part && label[f] != 0) continue;
-    region[f] = 1;
-    if(label[f] == part) part_area += d.area[f];
-    bool on_boundary = false;
-    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
-      if((label[f] == part && label[g] == 0) || (label[f] == 0 && label[g] == part)) on_boundary = true;
-    });
-    if(on_boundary) boundary.push_back(f);
-  }
+  const std::vector<char>& region = *r.region;
+  const std::vector<std::size_t>& boundary = r.boundary;
   if(boundary.empty()) return report;
 
   // Each side's band is at most `band` wide and at most half as deep as the side: the search
   // can stop at twice the band, as a side reaching beyond that has the full band.
-  const double band = p.band * std::sqrt(part_area);
+  const double band = p.band * std::sqrt(r.part_area);
   search.run(boundary, region, 2 * band);
   const std::vector<double>& distance = search.distances();
   double deepest[2] = {0, 0}; // main part, part: the farthest settled face
-  std::size_t settled[2] = {0, 0}, reached[2] = {0, 0}, total[2] = {0, 0};
+  std::size_t settled[2] = {0, 0}, reached[2] = {0, 0};
+  const std::size_t* total = r.faces;
   for(std::size_t f : search.settled()) {
     const int side = label[f] == part ? 1 : 0;
     deepest[side] = (std::max)(deepest[side], distance[f]);
     ++settled[side];
   }
   for(std::size_t f : search.reached()) ++reached[label[f] == part ? 1 : 0];
-  for(std::size_t f = 0; f < n; ++f)
-    if(region[f]) ++total[label[f] == part ? 1 : 0];
   bool beyond[2] = {false, false}; // the side has a face farther than twice the band
   std::vector<char> connected;
   for(int side = 0; side < 2; ++side) {
@@ -120,14 +124,20 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
   const double band_main = beyond[0] ? band : (std::min)(band, 0.5 * deepest[0]);
 
   // The search region R_S and its nodes, by face index.
-  std::vector<long> node(n, -1);
   std::vector<std::size_t> faces;
   for(std::size_t f : search.settled())
     if(distance[f] < (label[f] == part ? band_part : band_main)) faces.push_back(f);
   std::sort(faces.begin(), faces.end());
-  for(std::size_t i = 0; i < faces.size(); ++i) node[faces[i]] = static_cast<long>(i);
+  if(band_faces) band_faces->insert(band_faces->end(), faces.begin(), faces.end());
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
+  for(std::size_t i = 0; i < faces.size(); ++i) node[faces[i]] = static_cast<long>(i);
+  struct Reset // node back to -1 on every return
+  {
+    std::vector<long>& node;
+    const std::vector<std::size_t>& faces;
+    ~Reset() { for(std::size_t f : faces) node[f] = -1; }
+  } reset{node, faces};
 
   // Normalization of Eq. 13 over the band's edges.
   double cost_sum = 0, length_sum = 0;
@@ -225,6 +235,67 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
     label[faces[i]] = wanted;
   }
   return report;
+}
+
+/// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
+/// other parts are left alone. `search` is a workspace on `d`. Returns what was done.
+inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,
+                                              const Refinement_parameters& p, Geodesic_search& search)
+{
+  const std::size_t n = d.number_of_faces();
+  std::vector<char> region(n, 0);
+  Refinement_region r;
+  r.region = &region;
+  for(std::size_t f = 0; f < n; ++f) {
+    if(label[f] != part && label[f] != 0) continue;
+    region[f] = 1;
+    ++r.faces[label[f] == part ? 1 : 0];
+    if(label[f] == part) r.part_area += d.area[f];
+    bool on_boundary = false;
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+      if((label[f] == part && label[g] == 0) || (label[f] == 0 && label[g] == part)) on_boundary = true;
+    });
+    if(on_boundary) r.boundary.push_back(f);
+  }
+  std::vector<long> node(n, -1);
+  return refine_in_region(d, label, part, r, p, search, node);
+}
+
+/// The crease test's measure: `concave_boundary_share` of the faces `branch` (by index, all in
+/// the main part) once made a part labelled `tentative` and refined against the rest of the main
+/// part. `remaining` marks the main part (label 0), `remaining_faces` counts it; `node` is as for
+/// `refine_in_region`. Works on the branch and the refinement band only, so that judging a cut
+/// costs in proportion to the branch, not the mesh; `label` is left as it was.
+inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
+                                    const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
+                                    const Refinement_parameters& p, double crease_degrees, Geodesic_search& search,
+                                    std::vector<long>& node)
+{
+  Refinement_region r;
+  r.region = &remaining;
+  r.faces[1] = branch.size();
+  r.faces[0] = remaining_faces - branch.size();
+  for(std::size_t f : branch) {
+    label[f] = tentative;
+    r.part_area += d.area[f];
+  }
+  for(std::size_t f : branch)
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+      if(label[g] != 0) return;
+      r.boundary.push_back(f);
+      r.boundary.push_back(g);
+    });
+  std::sort(r.boundary.begin(), r.boundary.end());
+  r.boundary.erase(std::unique(r.boundary.begin(), r.boundary.end()), r.boundary.end());
+  std::vector<std::size_t> band;
+  refine_in_region(d, label, tentative, r, p, search, node, &band);
+
+  // The refined part lies within the branch and the band.
+  std::vector<std::size_t> touched;
+  std::set_union(branch.begin(), branch.end(), band.begin(), band.end(), std::back_inserter(touched));
+  const double share = concave_boundary_share(d, label, tentative, touched, crease_degrees);
+  for(std::size_t f : touched) label[f] = 0;
+  return share;
 }
 
 } // namespace internal

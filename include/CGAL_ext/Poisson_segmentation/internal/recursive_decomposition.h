@@ -227,8 +227,9 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   bool core_distances_valid = false;
   std::vector<char> in_branch(n, 0);
   const bool test_creases = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.min_concave_share > 0;
-  std::vector<int> trial;
   Geodesic_search crease_search(d);
+  std::vector<long> crease_nodes(test_creases ? n : 0, -1);
+  std::size_t remaining_faces = component_size;
   int parts = 0;
   for(;;) {
     if(!core_distances_valid) {
@@ -317,11 +318,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     // goes on to the next far face (not in the paper's strategy). A stump's extension is not
     // judged: its cut continues the part's.
     if(accept && stump_of == 0 && test_creases) {
-      trial = label;
-      const int tentative = parts + 1;
-      for(std::size_t f : branch) trial[f] = tentative;
-      refine_part_boundary(d, trial, tentative, p.refinement, crease_search);
-      step.concave_share = concave_boundary_share(d, trial, tentative, defaults::concave_crease_degrees);
+      step.concave_share = refined_concave_share(d, label, branch, remaining, remaining_faces, parts + 1, p.refinement,
+                                                 defaults::concave_crease_degrees, crease_search, crease_nodes);
       if(step.concave_share < p.min_concave_share) {
         accept = false;
         step.reason = "the cut lies on no concave crease";
@@ -333,6 +331,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
 
     if(accept) {
       const int target = stump_of > 0 ? stump_of : ++parts;
+      remaining_faces -= branch.size();
       for(std::size_t f : branch) {
         label[f] = target;
         remaining[f] = 0;
