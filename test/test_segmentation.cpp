@@ -247,6 +247,52 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
   EXPECT_GE(cuts, 4u);
 }
 
+TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
+{
+  // The crease test refines a branch on the branch and its band only; a copy of the labels
+  // refined by stage 5's `refine_part_boundary` and scanned face by face must give the same share.
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
+  const Mesh m = to_mesh(soup);
+  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values());
+  const auto dual = CGAL_ext::internal::build_dual_graph(m, r.geometry, CGAL::parameters::default_values());
+  const std::size_t n = dual.number_of_faces();
+  // Limb 1 already a part; judged: the first half of limb 2's faces by index (an arbitrary
+  // piece, not a clean cut) and the whole of limb 3.
+  std::vector<int> label(n, 0);
+  std::vector<char> remaining(n, 1);
+  for(std::size_t f = 0; f < n; ++f)
+    if(soup.labels[f] == 1) {
+      label[f] = 1;
+      remaining[f] = 0;
+    }
+  const std::size_t remaining_faces = static_cast<std::size_t>(std::count(remaining.begin(), remaining.end(), 1));
+  CGAL_ext::internal::Refinement_parameters rp;
+  CGAL_ext::internal::Geodesic_search search(dual);
+  std::vector<long> node(n, -1);
+  for(int limb : {2, 3}) {
+    std::vector<std::size_t> branch;
+    for(std::size_t f = 0; f < n; ++f)
+      if(soup.labels[f] == limb) branch.push_back(f);
+    if(limb == 2) branch.resize(branch.size() / 2);
+    const std::vector<int> before = label;
+    const double local = CGAL_ext::internal::refined_concave_share(dual, label, branch, remaining, remaining_faces, 2, rp,
+                                                                 CGAL_ext::defaults::concave_crease_degrees, search, node);
+    EXPECT_EQ(label, before) << limb;
+    EXPECT_EQ(std::count(node.begin(), node.end(), -1), static_cast<long>(n)) << limb;
+    std::vector<int> trial = label;
+    for(std::size_t f : branch) trial[f] = 2;
+    CGAL_ext::internal::refine_part_boundary(dual, trial, 2, rp, search);
+    std::vector<std::size_t> every_face(n);
+    for(std::size_t f = 0; f < n; ++f) every_face[f] = f;
+    const double whole = CGAL_ext::internal::concave_boundary_share(dual, trial, 2, every_face,
+                                                                    CGAL_ext::defaults::concave_crease_degrees);
+    EXPECT_EQ(local, whole) << limb;
+    // A limb meets the torso at a concave crease; half a limb's faces make a cut across it.
+    if(limb == 3) EXPECT_GE(whole, CGAL_ext::defaults::concave_cut_share);
+    else EXPECT_LT(whole, 1.0);
+  }
+}
+
 TEST(Segmentation, ConsistentUnderRigidMotionScaleAndShear)
 {
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5));
