@@ -97,6 +97,11 @@ TEST(Segmentation, RecoversTheLimbsOfGeneratedShapes)
         torso_main += labels[f] == 0;
       }
     EXPECT_GT(torso_main, 0.95 * torso) << limbs << " limbs";
+    // The limbs have no parts: one level finds the same parts.
+    std::size_t flat_parts = 0;
+    const auto flat = segment(to_mesh(soup), P::max_depth(1), &flat_parts);
+    EXPECT_EQ(flat_parts, static_cast<std::size_t>(limbs) + 1) << limbs << " limbs, depth 1";
+    EXPECT_LT(CGAL_ext::rand_index_error(flat, known_labels(soup)), 0.03) << limbs << " limbs, depth 1";
   }
 }
 
