@@ -252,6 +252,52 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
   EXPECT_GE(cuts, 4u);
 }
 
+TEST(Segmentation, TheCreaseTestsDenoisingKeepsFlatFacesFlatAndSmoothsNoise)
+{
+  // A flat patch of irregular triangles: steps along the normals leave every point where it is
+  // (free steps would move the interior points along the plane).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  CGAL_ext::internal::Mesh_geometry flat;
+  const int k = 8;
+  for(int i = 0; i <= k; ++i)
+    for(int j = 0; j <= k; ++j) {
+      const bool interior = i > 0 && i < k && j > 0 && j < k;
+      flat.points.push_back({{i + (interior ? jitter(rng) : 0.0), j + (interior ? jitter(rng) : 0.0), 0.0}});
+    }
+  for(int i = 0; i < k; ++i)
+    for(int j = 0; j < k; ++j) {
+      const std::size_t a = static_cast<std::size_t>(i * (k + 1) + j), b = a + 1, c = a + k + 1, d = c + 1;
+      flat.faces.push_back({a, c, d});
+      flat.faces.push_back({a, d, b});
+    }
+  EXPECT_EQ(CGAL_ext::internal::denoised_points(flat, CGAL_ext::defaults::crease_denoising_steps), flat.points);
+  // A sphere with noise along its radii comes out rounder, and about as large.
+  const auto sphere = tools::make_icosphere({{0, 0, 0}}, 1.0, 4);
+  CGAL_ext::internal::Mesh_geometry noisy;
+  std::normal_distribution<double> noise(0.0, 0.01);
+  for(const auto& q : sphere.points) {
+    const double r = 1 + noise(rng), len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    noisy.points.push_back({{q[0] * r / len, q[1] * r / len, q[2] * r / len}});
+  }
+  for(const auto& t : sphere.triangles) noisy.faces.push_back({t[0], t[1], t[2]});
+  auto radius_spread = [](const std::vector<std::array<double, 3>>& points, double& mean) {
+    mean = 0;
+    std::vector<double> radius;
+    for(const auto& q : points) radius.push_back(std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]));
+    for(double r : radius) mean += r / radius.size();
+    double variance = 0;
+    for(double r : radius) variance += (r - mean) * (r - mean) / radius.size();
+    return std::sqrt(variance);
+  };
+  double mean_before = 0, mean_after = 0;
+  const double before = radius_spread(noisy.points, mean_before);
+  const double after = radius_spread(
+      CGAL_ext::internal::denoised_points(noisy, CGAL_ext::defaults::crease_denoising_steps), mean_after);
+  EXPECT_LT(after, 0.5 * before);
+  EXPECT_NEAR(mean_after, mean_before, 0.01);
+}
+
 TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
 {
   // The crease test refines a branch on the branch and its band only; a copy of the labels

@@ -202,7 +202,8 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
             P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
             P::consensus_grids(p.consensus_grids.value_or(CGAL_ext::defaults::consensus_grids_for(s))) |
             P::part_exit_threshold(p.part_exit_threshold) | P::core_region_slack(p.core_region_slack) |
-            P::cut_window(p.cut_window) | P::concave_cut_share(p.concave_cut_share) | P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
+            P::cut_window(p.cut_window) | P::concave_cut_share(p.concave_cut_share) |
+            P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
             P::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
             P::segmentation_hierarchy(&hierarchy));
     std::vector<std::size_t> triangle_label(in.mesh.number_of_faces());

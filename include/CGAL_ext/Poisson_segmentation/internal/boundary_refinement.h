@@ -132,12 +132,6 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
   for(std::size_t i = 0; i < faces.size(); ++i) node[faces[i]] = static_cast<long>(i);
-  struct Reset // node back to -1 on every return
-  {
-    std::vector<long>& node;
-    const std::vector<std::size_t>& faces;
-    ~Reset() { for(std::size_t f : faces) node[f] = -1; }
-  } reset{node, faces};
 
   // Normalization of Eq. 13 over the band's edges.
   double cost_sum = 0, length_sum = 0;
@@ -234,6 +228,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
     (wanted == part ? report.moved_to_part : report.moved_to_main) += 1;
     label[faces[i]] = wanted;
   }
+  for(std::size_t f : faces) node[f] = -1;
   return report;
 }
 
