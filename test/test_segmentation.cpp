@@ -318,8 +318,7 @@ TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
     }
   const std::size_t remaining_faces = static_cast<std::size_t>(std::count(remaining.begin(), remaining.end(), 1));
   CGAL_ext::internal::Refinement_parameters rp;
-  CGAL_ext::internal::Geodesic_search search(dual);
-  std::vector<long> node(n, -1);
+  CGAL_ext::internal::Refinement_workspace workspace(dual);
   for(int limb : {2, 3}) {
     std::vector<std::size_t> branch;
     for(std::size_t f = 0; f < n; ++f)
@@ -327,12 +326,12 @@ TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
     if(limb == 2) branch.resize(branch.size() / 2);
     const std::vector<int> before = label;
     const double local = CGAL_ext::internal::refined_concave_share(dual, label, branch, remaining, remaining_faces, 2, rp,
-                                                                 CGAL_ext::defaults::concave_crease_degrees, search, node);
+                                                                 CGAL_ext::defaults::concave_crease_degrees, workspace);
     EXPECT_EQ(label, before) << limb;
-    EXPECT_EQ(std::count(node.begin(), node.end(), -1), static_cast<long>(n)) << limb;
+    EXPECT_EQ(std::count(workspace.node.begin(), workspace.node.end(), -1), static_cast<long>(n)) << limb;
     std::vector<int> trial = label;
     for(std::size_t f : branch) trial[f] = 2;
-    CGAL_ext::internal::refine_part_boundary(dual, trial, 2, rp, search);
+    CGAL_ext::internal::refine_part_boundary(dual, trial, 2, rp, workspace);
     std::vector<std::size_t> every_face(n);
     for(std::size_t f = 0; f < n; ++f) every_face[f] = f;
     const double whole = CGAL_ext::internal::concave_boundary_share(dual, trial, 2, every_face,
@@ -592,9 +591,9 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
                     .face;
   CGAL_ext::internal::recursive_decomposition(dual, signature, all, p, label);
   std::size_t parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
-  CGAL_ext::internal::Geodesic_search search(dual);
+  CGAL_ext::internal::Refinement_workspace workspace(dual);
   for(int part = 1; part < static_cast<int>(parts); ++part)
-    CGAL_ext::internal::refine_part_boundary(dual, label, part, {}, search);
+    CGAL_ext::internal::refine_part_boundary(dual, label, part, {}, workspace);
   CGAL_ext::internal::keep_parts_connected(dual, label);
   parts = CGAL_ext::internal::merge_small_parts(dual, label, signature.size() / 100);
   EXPECT_EQ(parts, 5u);

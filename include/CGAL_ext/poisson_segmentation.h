@@ -66,7 +66,7 @@ namespace CGAL_ext {
 ///   \cgalParamNBegin{exit_threshold}
 ///     \cgalParamDescription{a branch becomes a part when w_diff (Eq. 12) reaches it}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{0.3 with `ALL_BRANCHES`, the paper's 0.4 with `PAPER`}
+///     \cgalParamDefault{0.25 with `ALL_BRANCHES`, the paper's 0.4 with `PAPER`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_depth}
 ///     \cgalParamDescription{levels of the hierarchy of parts: 1 decomposes each connected component once, as the paper does; 2 also decomposes every part of it; and so on}
@@ -76,7 +76,7 @@ namespace CGAL_ext {
 ///   \cgalParamNBegin{part_exit_threshold}
 ///     \cgalParamDescription{the exit threshold at levels 2 and deeper}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{0.6}
+///     \cgalParamDefault{0.4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{core_face_selection}
 ///     \cgalParamDescription{where the decomposition starts: the face of maximum signature (Eq. 10) or the face nearest the deepest voxel}

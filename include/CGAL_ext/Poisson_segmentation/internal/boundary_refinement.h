@@ -71,13 +71,38 @@ struct Refinement_region
   std::size_t faces[2] = {0, 0};
 };
 
-/// Refines the boundary of part `part` within `r` (see `refine_part_boundary`). `node` is a
-/// workspace of one entry per face, all -1, and left so; the band's faces, by index, are
-/// appended to `band_faces` when given.
+// One arc of the refinement's flow network.
+struct Flow_arc
+{
+  std::size_t from, to;
+  double capacity;
+};
+
+/// What a refinement needs beyond its inputs, kept from one call to the next: the crease test
+/// builds a flow network for every cut it judges, and arrays of that size allocated afresh
+/// each time cost a page fault per page (a fifth of the decomposition's time on a cup).
+struct Refinement_workspace
+{
+  explicit Refinement_workspace(const Dual_graph& d) : search(d), node(d.number_of_faces(), -1) {}
+
+  Geodesic_search search;
+  std::vector<long> node; ///< a face's node in the network, -1 outside it (all -1 between calls)
+  std::vector<std::size_t> faces;
+  std::vector<Flow_arc> arcs;
+  std::vector<std::size_t> first_arc, position;
+  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  std::vector<double> capacity, residual;
+  std::vector<boost::graph_traits<boost::compressed_sparse_row_graph<boost::directedS>>::edge_descriptor> reverse,
+      predecessor;
+  std::vector<boost::default_color_type> colour;
+  std::vector<std::size_t> flow_distance;
+};
+
+/// Refines the boundary of part `part` within `r` (see `refine_part_boundary`); `w` is a
+/// workspace on `d`. The band's faces, by index, are appended to `band_faces` when given.
 inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>& label, int part,
                                           const Refinement_region& r, const Refinement_parameters& p,
-                                          Geodesic_search& search, std::vector<long>& node,
-                                          std::vector<std::size_t>* band_faces = nullptr)
+                                          Refinement_workspace& w, std::vector<std::size_t>* band_faces = nullptr)
 {
   Refinement_report report;
   report.part = part;
@@ -85,6 +110,8 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   const std::vector<char>& region = *r.region;
   const std::vector<std::size_t>& boundary = r.boundary;
   if(boundary.empty()) return report;
+  Geodesic_search& search = w.search;
+  std::vector<long>& node = w.node;
 
   // Each side's band is at most `band` wide and at most half as deep as the side: the search
   // can stop at twice the band, as a side reaching beyond that has the full band.
@@ -124,7 +151,8 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   const double band_main = beyond[0] ? band : (std::min)(band, 0.5 * deepest[0]);
 
   // The search region R_S and its nodes, by face index.
-  std::vector<std::size_t> faces;
+  std::vector<std::size_t>& faces = w.faces;
+  faces.clear();
   for(std::size_t f : search.settled())
     if(distance[f] < (label[f] == part ? band_part : band_main)) faces.push_back(f);
   std::sort(faces.begin(), faces.end());
@@ -149,13 +177,8 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
 
   // The flow network: each band edge both ways, then the terminals' edges. Arcs 2k and 2k + 1
   // are each other's reverse.
-  struct Arc
-  {
-    std::size_t from, to;
-    double capacity;
-  };
-  std::vector<Arc> arcs;
-  arcs.reserve(7 * faces.size() + 4); // on a manifold: 3/2 band edges and 2 rim edges per face, both ways
+  std::vector<Flow_arc>& arcs = w.arcs;
+  arcs.clear();
   auto add_pair = [&arcs](std::size_t a, std::size_t b, double capacity) {
     arcs.push_back({a, b, capacity});
     arcs.push_back({b, a, capacity});
@@ -194,36 +217,44 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   if(!sink_rim) anchor(0, sink);
 
   // As a compressed sparse row graph: arcs grouped by tail, each tail's in the order made (the
-  // order of an adjacency list's out-edges, so the cut is the same), one allocation per array.
+  // order of an adjacency list's out-edges, so the cut is the same).
   using Network = boost::compressed_sparse_row_graph<boost::directedS>;
   using Arc_descriptor = boost::graph_traits<Network>::edge_descriptor;
   const std::size_t vertices = faces.size() + 2;
-  std::vector<std::size_t> first_arc(vertices + 1, 0), position(arcs.size());
-  for(const Arc& arc : arcs) ++first_arc[arc.from + 1];
-  for(std::size_t v = 0; v < vertices; ++v) first_arc[v + 1] += first_arc[v];
-  std::vector<std::pair<std::size_t, std::size_t>> ends(arcs.size());
-  std::vector<double> capacity(arcs.size()), residual(arcs.size());
+  w.first_arc.assign(vertices + 1, 0);
+  w.position.resize(arcs.size());
+  w.ends.resize(arcs.size());
+  w.capacity.resize(arcs.size());
+  w.residual.assign(arcs.size(), 0.0);
+  for(const Flow_arc& arc : arcs) ++w.first_arc[arc.from + 1];
+  for(std::size_t v = 0; v < vertices; ++v) w.first_arc[v + 1] += w.first_arc[v];
   for(std::size_t k = 0; k < arcs.size(); ++k) {
-    position[k] = first_arc[arcs[k].from]++;
-    ends[position[k]] = {arcs[k].from, arcs[k].to};
-    capacity[position[k]] = arcs[k].capacity;
+    w.position[k] = w.first_arc[arcs[k].from]++;
+    w.ends[w.position[k]] = {arcs[k].from, arcs[k].to};
+    w.capacity[w.position[k]] = arcs[k].capacity;
   }
-  std::vector<Arc_descriptor> reverse(arcs.size());
-  for(std::size_t k = 0; k < arcs.size(); ++k) reverse[position[k]] = Arc_descriptor(arcs[k ^ 1].from, position[k ^ 1]);
-  const Network g(boost::edges_are_sorted, ends.begin(), ends.end(), vertices, arcs.size());
+  w.reverse.resize(arcs.size());
+  for(std::size_t k = 0; k < arcs.size(); ++k)
+    w.reverse[w.position[k]] = Arc_descriptor(arcs[k ^ 1].from, w.position[k ^ 1]);
+  const Network g(boost::edges_are_sorted, w.ends.begin(), w.ends.end(), vertices, arcs.size());
 
-  std::vector<boost::default_color_type> colour(vertices);
+  // The maps start as the library's own overloads start them.
+  w.colour.assign(vertices, boost::default_color_type());
+  w.predecessor.assign(vertices, Arc_descriptor());
+  w.flow_distance.assign(vertices, 0);
   const auto index = boost::get(boost::vertex_index, g);
   const auto arc_index = boost::get(boost::edge_index, g);
   report.flow = boost::boykov_kolmogorov_max_flow(
-      g, boost::make_iterator_property_map(capacity.begin(), arc_index),
-      boost::make_iterator_property_map(residual.begin(), arc_index),
-      boost::make_iterator_property_map(reverse.begin(), arc_index),
-      boost::make_iterator_property_map(colour.begin(), index), index, source, sink);
+      g, boost::make_iterator_property_map(w.capacity.begin(), arc_index),
+      boost::make_iterator_property_map(w.residual.begin(), arc_index),
+      boost::make_iterator_property_map(w.reverse.begin(), arc_index),
+      boost::make_iterator_property_map(w.predecessor.begin(), index),
+      boost::make_iterator_property_map(w.colour.begin(), index),
+      boost::make_iterator_property_map(w.flow_distance.begin(), index), index, source, sink);
   // Black: the source's side of the minimum cut.
-  const auto source_colour = colour[source];
+  const auto source_colour = w.colour[source];
   for(std::size_t i = 0; i < faces.size(); ++i) {
-    const int wanted = colour[i] == source_colour ? part : 0;
+    const int wanted = w.colour[i] == source_colour ? part : 0;
     if(label[faces[i]] == wanted) continue;
     (wanted == part ? report.moved_to_part : report.moved_to_main) += 1;
     label[faces[i]] = wanted;
@@ -233,9 +264,9 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
 }
 
 /// Refines the boundary between part `part` and the main part (label 0) in `label`. Faces of
-/// other parts are left alone. `search` is a workspace on `d`. Returns what was done.
+/// other parts are left alone. `w` is a workspace on `d`. Returns what was done.
 inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<int>& label, int part,
-                                              const Refinement_parameters& p, Geodesic_search& search)
+                                              const Refinement_parameters& p, Refinement_workspace& w)
 {
   const std::size_t n = d.number_of_faces();
   std::vector<char> region(n, 0);
@@ -252,19 +283,17 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
     });
     if(on_boundary) r.boundary.push_back(f);
   }
-  std::vector<long> node(n, -1);
-  return refine_in_region(d, label, part, r, p, search, node);
+  return refine_in_region(d, label, part, r, p, w);
 }
 
 /// The crease test's measure: `concave_boundary_share` of the faces `branch` (by index, all in
 /// the main part) once made a part labelled `tentative` and refined against the rest of the main
-/// part. `remaining` marks the main part (label 0), `remaining_faces` counts it; `node` is as for
-/// `refine_in_region`. Works on the branch and the refinement band only, so that judging a cut
+/// part. `remaining` marks the main part (label 0), `remaining_faces` counts it; `w` is a
+/// workspace on `d`. Works on the branch and the refinement band only, so that judging a cut
 /// costs in proportion to the branch, not the mesh; `label` is left as it was.
 inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
                                     const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
-                                    const Refinement_parameters& p, double crease_degrees, Geodesic_search& search,
-                                    std::vector<long>& node)
+                                    const Refinement_parameters& p, double crease_degrees, Refinement_workspace& w)
 {
   Refinement_region r;
   r.region = &remaining;
@@ -283,7 +312,7 @@ inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label
   std::sort(r.boundary.begin(), r.boundary.end());
   r.boundary.erase(std::unique(r.boundary.begin(), r.boundary.end()), r.boundary.end());
   std::vector<std::size_t> band;
-  refine_in_region(d, label, tentative, r, p, search, node, &band);
+  refine_in_region(d, label, tentative, r, p, w, &band);
 
   // The refined part lies within the branch and the band.
   std::vector<std::size_t> touched;

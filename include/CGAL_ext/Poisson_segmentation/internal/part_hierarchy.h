@@ -73,9 +73,9 @@ inline std::size_t refine_level(const Dual_graph& d, std::vector<int>& label, st
   }
   if(!p.refine || k < 2) return k;
   const auto start = std::chrono::steady_clock::now();
-  Geodesic_search search(d);
+  Refinement_workspace workspace(d);
   for(int part = 1; part < static_cast<int>(k); ++part)
-    stats.refinements.push_back(refine_part_boundary(d, label, part, p.refinement, search));
+    stats.refinements.push_back(refine_part_boundary(d, label, part, p.refinement, workspace));
   keep_parts_connected(d, label);
   k = merge_small_parts(d, label, p.min_faces, renumbered);
   stats.seconds_refinement += seconds_since(start);

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <memory>
 #include <vector>
 
 namespace CGAL_ext {
@@ -227,8 +228,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   bool core_distances_valid = false;
   std::vector<char> in_branch(n, 0);
   const bool test_creases = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.min_concave_share > 0;
-  Geodesic_search crease_search(d);
-  std::vector<long> crease_nodes(test_creases ? n : 0, -1);
+  std::unique_ptr<Refinement_workspace> crease_workspace;
+  if(test_creases) crease_workspace = std::make_unique<Refinement_workspace>(d);
   std::size_t remaining_faces = component_size;
   int parts = 0;
   for(;;) {
@@ -319,7 +320,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     // judged: its cut continues the part's.
     if(accept && stump_of == 0 && test_creases) {
       step.concave_share = refined_concave_share(d, label, branch, remaining, remaining_faces, parts + 1, p.refinement,
-                                                 defaults::concave_crease_degrees, crease_search, crease_nodes);
+                                                 defaults::concave_crease_degrees, *crease_workspace);
       if(step.concave_share < p.min_concave_share) {
         accept = false;
         step.reason = "the cut lies on no concave crease";
