@@ -17,6 +17,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <stdexcept>
 
 using namespace test_support;
 namespace P = CGAL_ext::parameters;
@@ -421,6 +422,23 @@ TEST(Segmentation, Deterministic)
   REQUIRE_SAMPLE_MESH("dino.off", m);
   const auto first = segment(m);
   for(int run = 0; run < 3; ++run) EXPECT_EQ(segment(m), first);
+}
+
+TEST(Segmentation, EveryConsensusGridRunsOnceWhateverTheThreadCount)
+{
+  // The consensus hands its grids to the threads as they finish: each task once, a failure
+  // reported by the calling thread, whichever thread met it.
+  for(unsigned threads : {1u, 2u, 3u, 8u}) {
+    std::vector<int> runs(7, 0);
+    CGAL_ext::internal::for_each_task(runs.size(), threads, [&](std::size_t i) { ++runs[i]; });
+    EXPECT_EQ(runs, std::vector<int>(7, 1)) << threads << " threads";
+    EXPECT_THROW(CGAL_ext::internal::for_each_task(5, threads,
+                                                   [](std::size_t i) {
+                                                     if(i == 3) throw std::runtime_error("task 3");
+                                                   }),
+                 std::runtime_error);
+  }
+  CGAL_ext::internal::for_each_task(0, 2, [](std::size_t) { FAIL() << "no task to run"; });
 }
 
 TEST(Segmentation, AnyThreadCountGivesTheSameSignatureAndLabels)

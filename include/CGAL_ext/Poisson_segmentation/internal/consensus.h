@@ -106,24 +106,30 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_si
   // and so its dual graph are the same for all of them.
   const Dual_graph dual = build_dual_graph(tm, main.geometry, np, main.statistics.threads);
   const double seconds_dual_graph = seconds_since(start);
-  // One grid per thread: the decomposition and the refinement, most of the time, are sequential.
-  for_each_range(grids.size(), main.statistics.threads, 1, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for(std::size_t i = begin; i < end; ++i) {
-      Grid_segmentation& g = grids[i];
-      g.resolution = resolutions[i];
-      try {
-        Grid_override one;
-        one.resolution = g.resolution;
-        one.threads = 1;
-        one.quiet = true;
-        const Poisson_signature_result other = i == 0 ? Poisson_signature_result() : compute_poisson_signature(tm, np, one);
-        g.statistics.signature = main.statistics;
-        g.label = segment_components(tm, i == 0 ? main : other, i == 0 ? settings : quiet, np, g.statistics, &g.log,
-                                     &g.hierarchy, &dual);
-        g.statistics.seconds_dual_graph += seconds_dual_graph;
-      } catch(...) {
-        g.failure = std::current_exception();
-      }
+  // One grid per thread, each thread taking the next as it finishes one (the decomposition and
+  // the refinement, most of the time, are sequential): the finest first, the requested grid,
+  // whose signature is already there, last, so that the threads end together.
+  std::vector<std::size_t> order(grids.size());
+  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin() + 1, order.end(),
+                   [&](std::size_t a, std::size_t b) { return resolutions[a] > resolutions[b]; });
+  std::rotate(order.begin(), order.begin() + 1, order.end());
+  for_each_task(grids.size(), main.statistics.threads, [&](std::size_t task) {
+    const std::size_t i = order[task];
+    Grid_segmentation& g = grids[i];
+    g.resolution = resolutions[i];
+    try {
+      Grid_override one;
+      one.resolution = g.resolution;
+      one.threads = 1;
+      one.quiet = true;
+      const Poisson_signature_result other = i == 0 ? Poisson_signature_result() : compute_poisson_signature(tm, np, one);
+      g.statistics.signature = main.statistics;
+      g.label = segment_components(tm, i == 0 ? main : other, i == 0 ? settings : quiet, np, g.statistics, &g.log,
+                                   &g.hierarchy, &dual);
+      g.statistics.seconds_dual_graph += seconds_dual_graph;
+    } catch(...) {
+      g.failure = std::current_exception();
     }
   });
   if(grids[0].failure) std::rethrow_exception(grids[0].failure);

@@ -6,6 +6,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_PARALLEL_H
 
 #include <algorithm>
+#include <atomic>
 #include <cstddef>
 #include <exception>
 #include <thread>
@@ -51,6 +52,34 @@ void for_each_range(std::size_t n, unsigned threads, std::size_t min_range, cons
   helpers.reserve(ranges - 1);
   for(std::size_t r = 1; r < ranges; ++r) helpers.emplace_back(run, r);
   run(0);
+  for(std::thread& t : helpers) t.join();
+  for(const std::exception_ptr& e : failure)
+    if(e) std::rethrow_exception(e);
+}
+
+/// Calls `work(i)` for every i in [0, n) on at most `threads` threads (the calling thread
+/// among them), each thread taking the next task as it finishes one, in the order of i: tasks of
+/// unequal cost, listed costliest first, then keep every thread busy. Each task's result must
+/// not depend on the thread that runs it. The first exception (by task) is rethrown here.
+template <typename Work>
+void for_each_task(std::size_t n, unsigned threads, const Work& work)
+{
+  const std::size_t workers = (std::min)(static_cast<std::size_t>((std::max)(1u, threads)), n);
+  std::vector<std::exception_ptr> failure(n);
+  std::atomic<std::size_t> next(0);
+  auto run = [&]() {
+    for(std::size_t i = next++; i < n; i = next++) {
+      try {
+        work(i);
+      } catch(...) {
+        failure[i] = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> helpers;
+  if(workers > 1) helpers.reserve(workers - 1);
+  for(std::size_t t = 1; t < workers; ++t) helpers.emplace_back(run);
+  run();
   for(std::thread& t : helpers) t.join();
   for(const std::exception_ptr& e : failure)
     if(e) std::rethrow_exception(e);
