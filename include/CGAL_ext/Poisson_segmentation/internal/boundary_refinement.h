@@ -80,7 +80,7 @@ struct Flow_arc
 
 /// What a refinement needs beyond its inputs, kept from one call to the next: the crease test
 /// builds a flow network for every cut it judges, and arrays of that size allocated afresh
-/// each time cost a page fault per page (a fifth of the decomposition's time on a cup).
+/// each time cost a page fault per page (18% of one grid's time on a cup, PSB 22).
 struct Refinement_workspace
 {
   explicit Refinement_workspace(const Dual_graph& d) : search(d), node(d.number_of_faces(), -1) {}
