@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <exception>
+#include <numeric>
 #include <sstream>
 #include <vector>
 
@@ -109,11 +110,11 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_si
   // One grid per thread, each thread taking the next as it finishes one (the decomposition and
   // the refinement, most of the time, are sequential): the finest first, the requested grid,
   // whose signature is already there, last, so that the threads end together.
-  std::vector<std::size_t> order(grids.size());
-  for(std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin() + 1, order.end(),
+  std::vector<std::size_t> order(grids.size() - 1);
+  std::iota(order.begin(), order.end(), std::size_t(1));
+  std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return resolutions[a] > resolutions[b]; });
-  std::rotate(order.begin(), order.begin() + 1, order.end());
+  order.push_back(0);
   for_each_task(grids.size(), main.statistics.threads, [&](std::size_t task) {
     const std::size_t i = order[task];
     Grid_segmentation& g = grids[i];

@@ -29,34 +29,6 @@ inline std::size_t range_count(std::size_t n, unsigned threads, std::size_t min_
   return (std::max)(std::size_t(1), (std::min)(static_cast<std::size_t>(threads), longest));
 }
 
-/// Calls `work(begin, end, range)` on consecutive ranges of [0, n), at most `threads` of them
-/// and none shorter than `min_range` (starting a thread costs tens of microseconds), the first
-/// on the calling thread, and returns when all are done. The first exception is rethrown here.
-template <typename Work>
-void for_each_range(std::size_t n, unsigned threads, std::size_t min_range, const Work& work)
-{
-  const std::size_t ranges = range_count(n, threads, min_range);
-  if(ranges == 1) {
-    work(std::size_t(0), n, std::size_t(0));
-    return;
-  }
-  std::vector<std::exception_ptr> failure(ranges);
-  auto run = [&](std::size_t r) {
-    try {
-      work(n * r / ranges, n * (r + 1) / ranges, r);
-    } catch(...) {
-      failure[r] = std::current_exception();
-    }
-  };
-  std::vector<std::thread> helpers;
-  helpers.reserve(ranges - 1);
-  for(std::size_t r = 1; r < ranges; ++r) helpers.emplace_back(run, r);
-  run(0);
-  for(std::thread& t : helpers) t.join();
-  for(const std::exception_ptr& e : failure)
-    if(e) std::rethrow_exception(e);
-}
-
 /// Calls `work(i)` for every i in [0, n) on at most `threads` threads (the calling thread
 /// among them), each thread taking the next task as it finishes one, in the order of i: tasks of
 /// unequal cost, listed costliest first, then keep every thread busy. Each task's result must
@@ -83,6 +55,17 @@ void for_each_task(std::size_t n, unsigned threads, const Work& work)
   for(std::thread& t : helpers) t.join();
   for(const std::exception_ptr& e : failure)
     if(e) std::rethrow_exception(e);
+}
+
+/// Calls `work(begin, end, range)` on consecutive ranges of [0, n), at most `threads` of them
+/// and none shorter than `min_range` (starting a thread costs tens of microseconds), one thread
+/// per range, and returns when all are done. The first exception (by range) is rethrown here.
+template <typename Work>
+void for_each_range(std::size_t n, unsigned threads, std::size_t min_range, const Work& work)
+{
+  const std::size_t ranges = range_count(n, threads, min_range);
+  for_each_task(ranges, static_cast<unsigned>(ranges),
+                [&](std::size_t r) { work(n * r / ranges, n * (r + 1) / ranges, r); });
 }
 
 /// Results made range by range (`make(begin, end, out)` appends those of [begin, end) to out),
