@@ -82,6 +82,20 @@ TEST(Otsu, ConstantAndEmptyPathsDoNotSplit)
   EXPECT_EQ(CGAL_ext::internal::otsu_threshold_bin({0, 0, 1, 1}, 0, 1), 0);
 }
 
+TEST(Otsu, TheEndsOfTheRangeLandInTheEndBins)
+{
+  // The histogram normalizes to [0, 255]: the maximum is bin 255 and the minimum bin 0 whatever
+  // their last bits (PSB 389's path maximum, 0.010641396212824073 over a minimum of 0.0080297...,
+  // fell in bin 254 in its file's axes and 255 turned, and the path split elsewhere).
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> value(1e-3, 1e-1);
+  for(int i = 0; i < 10000; ++i) {
+    const double lo = value(random), hi = lo + value(random);
+    EXPECT_EQ(CGAL_ext::internal::histogram_bin(hi, lo, hi), 255) << lo << " " << hi;
+    EXPECT_EQ(CGAL_ext::internal::histogram_bin(lo, lo, hi), 0) << lo << " " << hi;
+  }
+}
+
 TEST(Segmentation, RecoversTheLimbsOfGeneratedShapes)
 {
   for(int limbs = 1; limbs <= 8; ++limbs) {
@@ -387,6 +401,49 @@ TEST(Segmentation, SamePartsOnRealMeshesUnderRotationAndTranslation)
     }
     const auto scaled = segment(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, 2.0)));
     EXPECT_EQ(scaled, reference) << name; // a power-of-two scale changes nothing at all
+  }
+}
+
+TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
+{
+  // Paths of equal length (a regular triangulation has many) stay exactly equal in a turned
+  // copy, so Dijkstra breaks their ties alike: the lengths are whole units, rounded from
+  // centroid distances that agree to the last few bits. Before, rounding broke them at random
+  // and one PSB bust in ten faces changed parts when turned.
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  const Mesh turned = transformed(m, rotation_about(1, 2, 3, 1.2));
+  auto dual_of = [](const Mesh& mesh) {
+    auto geometry = CGAL_ext::internal::read_mesh_geometry(mesh, CGAL::parameters::default_values());
+    CGAL_ext::internal::move_to_principal_frame(geometry);
+    return std::make_pair(CGAL_ext::internal::build_dual_graph(mesh, geometry, CGAL::parameters::default_values()),
+                          CGAL_ext::internal::path_length_unit(geometry));
+  };
+  const auto a = dual_of(m), b = dual_of(turned);
+  const double unit = a.second;
+  EXPECT_EQ(unit, b.second);
+  EXPECT_EQ(std::log2(unit), std::round(std::log2(unit))); // a power of two
+  const std::size_t n = a.first.number_of_faces();
+  std::size_t edges = 0;
+  for(std::size_t f = 0; f < n; ++f)
+    a.first.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+      const auto& p = a.first.centroid[f];
+      const auto& q = a.first.centroid[g];
+      const double exact = std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p), CGAL_ext::internal::sub(q, p)));
+      EXPECT_EQ(e.length / unit, std::round(e.length / unit));
+      EXPECT_LE(std::abs(e.length - exact), 0.5 * unit);
+      ++edges;
+    });
+  EXPECT_GT(edges, 2 * n);
+  const std::vector<char> every(n, 1);
+  CGAL_ext::internal::Geodesic_search from_a(a.first), from_b(b.first);
+  for(std::size_t source : {std::size_t(0), n / 2, n - 1}) {
+    from_a.run({source}, every);
+    from_b.run({source}, every);
+    EXPECT_EQ(from_a.distances(), from_b.distances()) << source;
+    EXPECT_EQ(from_a.settled(), from_b.settled()) << source;
+    for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()})
+      EXPECT_EQ(from_a.path_to(target), from_b.path_to(target)) << source << " to " << target;
   }
 }
 

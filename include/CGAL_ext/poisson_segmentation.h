@@ -138,6 +138,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{refinement_denoised_creases}
+///     \cgalParamDescription{an edge's cost is the lesser of its cost on the mesh and on the surface denoised for the crease test, so that vertex noise does not steer the cut}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true (`PAPER`: false)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{gorelick_fraction}
 ///     \cgalParamDescription{with `GORELICK`: the main part's threshold as a fraction of the maximum signature}
 ///     \cgalParamType{double}

@@ -111,6 +111,7 @@ enum refine_boundaries_t { refine_boundaries };
 enum refinement_band_t { refinement_band };
 enum refinement_convex_weight_t { refinement_convex_weight };
 enum refinement_edge_length_weighting_t { refinement_edge_length_weighting };
+enum refinement_denoised_creases_t { refinement_denoised_creases };
 enum gorelick_fraction_t { gorelick_fraction };
 enum segmentation_statistics_t { segmentation_statistics };
 enum decomposition_log_t { decomposition_log };
@@ -189,6 +190,7 @@ CGAL_EXT_NAMED_PARAMETER(refine_boundaries)
 CGAL_EXT_NAMED_PARAMETER(refinement_band)
 CGAL_EXT_NAMED_PARAMETER(refinement_convex_weight)
 CGAL_EXT_NAMED_PARAMETER(refinement_edge_length_weighting)
+CGAL_EXT_NAMED_PARAMETER(refinement_denoised_creases)
 CGAL_EXT_NAMED_PARAMETER(gorelick_fraction)
 CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
 CGAL_EXT_NAMED_PARAMETER(decomposition_log)
@@ -313,6 +315,16 @@ constexpr double refinement_band = 0.45;
 /// eta of Eq. 14 for convex edges (1 for concave ones).
 constexpr double refinement_convex_weight = 0.3;
 constexpr bool refinement_edge_length_weighting = false;
+/// The refinement's edge cost (Eq. 13-14) is the lesser of the mesh's and that of the surface
+/// denoised for the crease test (`concave_crease_degrees`): vertex noise of 0.1% of the diagonal
+/// folds a fine mesh's edges by 10 degrees and more, and the cut then followed the noise. Chosen
+/// on the PSB and the stability benchmark (README).
+constexpr bool refinement_denoised_creases = true;
+/// Likewise the refinement's folds: the paper's are the mesh's own.
+constexpr bool refinement_denoised_creases_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? false : refinement_denoised_creases;
+}
 /// Gorelick et al.'s threshold: 60% of the maximum signature (paper Fig. 7).
 constexpr double gorelick_fraction = 0.6;
 constexpr bool verbose = false;

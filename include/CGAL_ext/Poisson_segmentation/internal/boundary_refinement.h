@@ -33,12 +33,19 @@ struct Refinement_parameters
   /// Multiply each capacity by the shared edge's length relative to the band's mean edge length,
   /// so that the cut's cost is its length too.
   bool weight_by_edge_length = defaults::refinement_edge_length_weighting;
+  /// An edge's cost is the lesser of the mesh's and the denoised surface's (`Dual_edge`).
+  bool denoised_creases = defaults::refinement_denoised_creases;
 };
 
 // cost(i, j) = eta (1 - cos alpha_ij), eta = 1 on concave and `convex_weight` on convex edges.
-inline double crease_cost(const Dual_edge& e, double convex_weight)
+// With `denoised`, the lesser of that cost on the mesh and on the denoised surface: noise folds
+// the mesh's edges, and the denoised surface spreads a sharp crease over its neighbours (on its
+// own it cut a generated shape's limbs in two).
+inline double crease_cost(const Dual_edge& e, double convex_weight, bool denoised)
 {
-  return (e.concave ? 1.0 : convex_weight) * (1 - e.cos_angle);
+  const double raw = (e.concave ? 1.0 : convex_weight) * (1 - e.cos_angle);
+  if(!denoised) return raw;
+  return (std::min)(raw, (e.denoised_concave ? 1.0 : convex_weight) * (1 - static_cast<double>(e.denoised_cos_angle)));
 }
 
 /// The share, by length, of the boundary of label `part` with the other labelled faces that
@@ -167,7 +174,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   for(std::size_t f : faces)
     d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
       if(node[g] >= 0) {
-        cost_sum += crease_cost(e, p.convex_weight);
+        cost_sum += crease_cost(e, p.convex_weight, p.denoised_creases);
         length_sum += e.shared_edge_length;
         ++edge_count;
       }
@@ -192,8 +199,11 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
     d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
       if(node[h] >= 0) {
         if(static_cast<std::size_t>(node[h]) > i) { // each undirected edge once
-          double cap = 1.0 / (1.0 + (avg_cost > 0 ? crease_cost(e, p.convex_weight) / avg_cost : 0.0));
+          double cap = 1.0 / (1.0 + (avg_cost > 0 ? crease_cost(e, p.convex_weight, p.denoised_creases) / avg_cost : 0.0));
           if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
+          // In whole units of 2^-24, so that the flow's sums are exact in any order and cuts of
+          // equal cost in a turned copy stay equal, as `path_length_unit` keeps paths.
+          cap = (std::max)(1.0, std::nearbyint(std::ldexp(cap, 24))) * std::ldexp(1.0, -24);
           add_pair(i, static_cast<std::size_t>(node[h]), cap);
         }
       } else if(region[h]) {

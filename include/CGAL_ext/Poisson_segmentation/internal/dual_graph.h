@@ -32,7 +32,7 @@ namespace internal {
 /// An edge of the dual graph: two faces sharing a mesh edge (border edges have none).
 struct Dual_edge
 {
-  double length = 0;             ///< distance between the two faces' centroids
+  double length = 0;             ///< distance between the two faces' centroids (see `path_length_unit`)
   double shared_edge_length = 0; ///< length of the mesh edge they share
   double cos_angle = 1;          ///< cosine of the angle between the face normals
   bool concave = false;          ///< the faces fold inwards at the shared edge
@@ -140,6 +140,20 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
   return p;
 }
 
+/// The unit to which the dual graph's lengths are rounded: the largest power of two at most 2^-26
+/// of the box's diagonal. Geodesic distances are then sums of whole units, exact in any order
+/// (up to 2^26 faces on a path of box diagonals), so paths of equal length in a turned or moved
+/// copy stay exactly equal and Dijkstra breaks their ties as it does for the original, where
+/// rounding would break them at random (one part in ten of PSB 310, a bust, changed with the
+/// pose). Rounding moves a distance by under 10^-8 of the diagonal per face on the path.
+inline double path_length_unit(const Mesh_geometry& g)
+{
+  double diagonal2 = 0;
+  for(int a = 0; a < 3; ++a) diagonal2 += (g.hi[a] - g.lo[a]) * (g.hi[a] - g.lo[a]);
+  const double diagonal = std::sqrt(diagonal2);
+  return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(1.0, std::ilogb(diagonal) - 26) : 1.0;
+}
+
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented.
@@ -232,11 +246,14 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   for(std::size_t r = 0; r < ranges; ++r) offset[r + 1] += offset[r];
   ends.resize(offset[ranges]);
   props.resize(offset[ranges]);
+  const double length_unit = path_length_unit(geometry);
   for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
       Dual_edge& e = props[k];
-      e.length = std::sqrt(dot3(sub(d.centroid[gi], d.centroid[fi]), sub(d.centroid[gi], d.centroid[fi])));
+      e.length = std::nearbyint(std::sqrt(dot3(sub(d.centroid[gi], d.centroid[fi]), sub(d.centroid[gi], d.centroid[fi]))) /
+                                length_unit) *
+                 length_unit;
       const auto& a = geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))];
       const auto& b = geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))];
       e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));

@@ -25,7 +25,9 @@ namespace internal {
 inline int histogram_bin(double v, double lo, double hi)
 {
   if(!(hi > lo)) return 0;
-  return (std::min)(255, (std::max)(0, static_cast<int>(255 * (v - lo) / (hi - lo))));
+  // The ratio first, so that the maximum lands in bin 255 exactly: 255 (v - lo) / (hi - lo)
+  // rounded it to 254 or 255 by the last bit of v, and a turned mesh's path split elsewhere.
+  return (std::min)(255, (std::max)(0, static_cast<int>(255 * ((v - lo) / (hi - lo)))));
 }
 
 /// Otsu's threshold (maximum between-class variance) of `values` on a 256-bin histogram of

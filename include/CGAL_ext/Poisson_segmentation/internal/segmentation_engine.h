@@ -81,6 +81,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
   rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
                                               defaults::refinement_edge_length_weighting);
+  rp.denoised_creases = choose_parameter(get_parameter(np, internal_np::refinement_denoised_creases),
+                                         defaults::refinement_denoised_creases_for(dp.strategy));
   dp.refinement = rp; // the crease test refines each cut it judges
   s.core_selection = choose_parameter(get_parameter(np, internal_np::core_face_selection),
                                       defaults::core_face_selection_for(dp.strategy));
