@@ -409,7 +409,7 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   // Paths of equal length (a regular triangulation has many) stay exactly equal in a turned
   // copy, so Dijkstra breaks their ties alike: the lengths are whole units, rounded from
   // centroid distances that agree to the last few bits. Before, rounding broke them at random
-  // and one PSB bust in ten faces changed parts when turned.
+  // and PSB 310, a bust, lost a fifth of its answer when turned.
   Mesh m;
   REQUIRE_SAMPLE_MESH("elephant.off", m);
   const Mesh turned = transformed(m, rotation_about(1, 2, 3, 1.2));

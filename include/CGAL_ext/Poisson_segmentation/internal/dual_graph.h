@@ -144,7 +144,7 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
 /// of the box's diagonal. Geodesic distances are then sums of whole units, exact in any order
 /// (up to 2^26 faces on a path of box diagonals), so paths of equal length in a turned or moved
 /// copy stay exactly equal and Dijkstra breaks their ties as it does for the original, where
-/// rounding would break them at random (one part in ten of PSB 310, a bust, changed with the
+/// rounding would break them at random (a fifth of the answer for PSB 310, a bust, changed with the
 /// pose). Rounding moves a distance by under 10^-8 of the diagonal per face on the path.
 inline double path_length_unit(const Mesh_geometry& g)
 {
