@@ -447,6 +447,31 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   }
 }
 
+TEST(Segmentation, TheRefinementCostIsTheLesserOfTheMeshsAndTheDenoisedSurfaces)
+{
+  CGAL_ext::internal::Dual_edge noisy; // folded by noise, flat once denoised
+  noisy.cos_angle = std::cos(0.3);
+  noisy.concave = true;
+  noisy.denoised_cos_angle = static_cast<float>(std::cos(0.02));
+  noisy.denoised_concave = false;
+  CGAL_ext::internal::Dual_edge crease = noisy; // sharp on the mesh, spread once denoised
+  crease.cos_angle = std::cos(0.5);
+  crease.denoised_cos_angle = static_cast<float>(std::cos(0.6));
+  crease.denoised_concave = true;
+  using CGAL_ext::internal::crease_cost;
+  EXPECT_EQ(crease_cost(noisy, 0.3, false), 1 - noisy.cos_angle);
+  EXPECT_EQ(crease_cost(noisy, 0.3, true), 0.3 * (1 - static_cast<double>(noisy.denoised_cos_angle)));
+  EXPECT_EQ(crease_cost(crease, 0.3, true), 1 - crease.cos_angle);
+  // On by default, off for the paper's strategy (its Eq. 14 reads the mesh), either way on request.
+  using CGAL_ext::internal::read_segmentation_settings;
+  const auto paper = P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER);
+  EXPECT_TRUE(read_segmentation_settings(CGAL::parameters::default_values()).refinement.denoised_creases);
+  EXPECT_TRUE(read_segmentation_settings(CGAL::parameters::default_values()).decomposition.refinement.denoised_creases);
+  EXPECT_FALSE(read_segmentation_settings(paper).refinement.denoised_creases);
+  EXPECT_TRUE(read_segmentation_settings(paper | P::refinement_denoised_creases(true)).refinement.denoised_creases);
+  EXPECT_FALSE(read_segmentation_settings(P::refinement_denoised_creases(false)).refinement.denoised_creases);
+}
+
 TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)
 {
   Mesh m;

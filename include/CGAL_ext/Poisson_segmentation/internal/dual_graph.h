@@ -148,9 +148,7 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
 /// pose). Rounding moves a distance by under 10^-8 of the diagonal per face on the path.
 inline double path_length_unit(const Mesh_geometry& g)
 {
-  double diagonal2 = 0;
-  for(int a = 0; a < 3; ++a) diagonal2 += (g.hi[a] - g.lo[a]) * (g.hi[a] - g.lo[a]);
-  const double diagonal = std::sqrt(diagonal2);
+  const double diagonal = std::sqrt(dot3(sub(g.hi, g.lo), sub(g.hi, g.lo)));
   return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(1.0, std::ilogb(diagonal) - 26) : 1.0;
 }
 
