@@ -86,7 +86,7 @@ namespace CGAL_ext {
 ///   \cgalParamNBegin{core_region_slack}
 ///     \cgalParamDescription{with `NEAREST_TO_DEEPEST_VOXEL`: geodesic distances are measured from every face whose centroid is within 1 + this of the core face's distance to the deepest voxel (0: from the core face alone)}
 ///     \cgalParamType{double}
-///     \cgalParamDefault{0}
+///     \cgalParamDefault{0.25}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{peak_face_rule}
 ///     \cgalParamDescription{the paper's N1-th face from the core, or the last face above Otsu's threshold}

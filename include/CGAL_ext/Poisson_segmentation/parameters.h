@@ -251,9 +251,9 @@ constexpr double exit_threshold = 0.25;
 constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
 /// With `NEAREST_TO_DEEPEST_VOXEL`, a positive value measures geodesic distances from every face
 /// whose centroid is within 1 + this of the core face's distance to the deepest voxel, not from
-/// the core face alone. Off by default: 0.2 scores better on the PSB and is steadier under noise,
-/// but cuts the ends off capsule-shaped bodies (README).
-constexpr double core_region_slack = 0;
+/// the core face alone: on a round body many faces are nearly as near the deepest voxel, and
+/// which one is nearest flips with a tenth of a voxel of noise (doc/measurements.md).
+constexpr double core_region_slack = 0.25;
 /// The paper's exit threshold, the default of the `PAPER` strategy.
 constexpr double paper_exit_threshold = 0.4;
 /// The exit threshold's default depends on the strategy: the paper's is the paper's own.
