@@ -8,6 +8,7 @@
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
@@ -413,9 +414,13 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   Mesh m;
   REQUIRE_SAMPLE_MESH("elephant.off", m);
   const Mesh turned = transformed(m, rotation_about(1, 2, 3, 1.2));
-  auto dual_of = [](const Mesh& mesh) {
+  auto geometry_of = [](const Mesh& mesh) {
     auto geometry = CGAL_ext::internal::read_mesh_geometry(mesh, CGAL::parameters::default_values());
     CGAL_ext::internal::move_to_principal_frame(geometry);
+    return geometry;
+  };
+  auto dual_of = [&](const Mesh& mesh) {
+    const auto geometry = geometry_of(mesh);
     return std::make_pair(CGAL_ext::internal::build_dual_graph(mesh, geometry, CGAL::parameters::default_values()),
                           CGAL_ext::internal::path_length_unit(geometry));
   };
@@ -423,18 +428,38 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   const double unit = a.second;
   EXPECT_EQ(unit, b.second);
   EXPECT_EQ(std::log2(unit), std::round(std::log2(unit))); // a power of two
+  // Each length is the denoised surface's centroid distance (`denoised_geodesics`), in whole units.
+  const auto geometry = geometry_of(m);
+  const auto denoised = CGAL_ext::internal::denoised_points(geometry, CGAL_ext::defaults::crease_denoising_steps);
+  auto centroid = [&](std::size_t f) {
+    std::array<double, 3> c = {{0, 0, 0}};
+    for(std::size_t v : geometry.faces[f])
+      for(int k = 0; k < 3; ++k) c[k] += denoised[v][k] / geometry.faces[f].size();
+    return c;
+  };
   const std::size_t n = a.first.number_of_faces();
   std::size_t edges = 0;
   for(std::size_t f = 0; f < n; ++f)
     a.first.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
-      const auto& p = a.first.centroid[f];
-      const auto& q = a.first.centroid[g];
+      const auto p = centroid(f), q = centroid(g);
       const double exact = std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p), CGAL_ext::internal::sub(q, p)));
       EXPECT_EQ(e.length / unit, std::round(e.length / unit));
       EXPECT_LE(std::abs(e.length - exact), 0.5 * unit);
       ++edges;
     });
   EXPECT_GT(edges, 2 * n);
+  // Without it (and with the paper's strategy), the mesh's own centroids.
+  for(const auto& raw : {CGAL_ext::internal::build_dual_graph(m, geometry, P::denoised_geodesics(false)),
+                         CGAL_ext::internal::build_dual_graph(m, geometry,
+                                                              P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER))})
+    for(std::size_t f = 0; f < n; f += 7)
+      raw.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+        const auto& p = raw.centroid[f];
+        const auto& q = raw.centroid[g];
+        EXPECT_LE(std::abs(e.length - std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p),
+                                                                         CGAL_ext::internal::sub(q, p)))),
+                  0.5 * unit);
+      });
   const std::vector<char> every(n, 1);
   CGAL_ext::internal::Geodesic_search from_a(a.first), from_b(b.first);
   for(std::size_t source : {std::size_t(0), n / 2, n - 1}) {
@@ -445,6 +470,52 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()})
       EXPECT_EQ(from_a.path_to(target), from_b.path_to(target)) << source << " to " << target;
   }
+}
+
+TEST(Segmentation, DenoisedGeodesicsHardlyMoveUnderVertexNoise)
+{
+  // Noise of 0.1% of the diagonal along the normals (the stability benchmark's) lengthens every
+  // dual edge of a fine mesh by its zigzag; measured on the denoised surface the distances stay
+  // near the clean mesh's, as they must for the far faces and the cuts not to move.
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  // At the PSB's resolution (22k faces): on the elephant's own 5.6k faces the noise is small
+  // against the edges and moves either length by 0.1%.
+  CGAL::Subdivision_method_3::Loop_subdivision(m, CGAL::parameters::number_of_iterations(1));
+  Mesh noisy = m;
+  {
+    const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+    const double diagonal = std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(geometry.hi, geometry.lo),
+                                                               CGAL_ext::internal::sub(geometry.hi, geometry.lo)));
+    std::mt19937 random(11);
+    for(auto v : vertices(noisy)) {
+      const auto normal = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, m);
+      // A uniform offset of the benchmark's standard deviation: sqrt(3) sigma wide each way.
+      const double offset = 1e-3 * diagonal * std::sqrt(3.0) * (2.0 * random() / random.max() - 1);
+      noisy.point(v) = noisy.point(v) + offset * normal;
+    }
+  }
+  auto distances = [](const Mesh& mesh, bool denoised) {
+    const auto geometry = CGAL_ext::internal::read_mesh_geometry(mesh, CGAL::parameters::default_values());
+    const auto d = CGAL_ext::internal::build_dual_graph(mesh, geometry, P::denoised_geodesics(denoised));
+    CGAL_ext::internal::Geodesic_search search(d);
+    search.run({0}, std::vector<char>(d.number_of_faces(), 1));
+    return search.distances();
+  };
+  auto mean_relative_change = [&](bool denoised) {
+    const auto clean = distances(m, denoised), moved = distances(noisy, denoised);
+    double sum = 0;
+    std::size_t count = 0;
+    for(std::size_t f = 0; f < clean.size(); ++f)
+      if(clean[f] > 0) {
+        sum += std::abs(moved[f] - clean[f]) / clean[f];
+        ++count;
+      }
+    return sum / count;
+  };
+  const double raw = mean_relative_change(false), denoised = mean_relative_change(true);
+  EXPECT_GT(raw, 0.002) << "the noise should lengthen the mesh's own paths";
+  EXPECT_LT(denoised, 0.5 * raw) << raw;
 }
 
 TEST(Segmentation, TheRefinementCostIsTheLesserOfTheMeshsAndTheDenoisedSurfaces)
@@ -646,8 +717,9 @@ TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
   // The soup has one grid, coarser on the small shape than its own: its limbs' coarse cuts land
   // farther from the junctions, beyond the reach of the crease test's refinement band, which
   // then refuses them. The test is of the components' bookkeeping, so it is made without it, at
-  // the exit thresholds chosen for w_diff alone (the lower defaults rely on the crease test).
-  const auto no_crease_test = P::concave_cut_share(0.0) | P::exit_threshold(0.3) | P::part_exit_threshold(0.6);
+  // exit thresholds for w_diff alone (the lower defaults rely on the crease test): 0.36 is above
+  // the 1/3 of a capsule body's rounded end, which the default core region offers as a branch.
+  const auto no_crease_test = P::concave_cut_share(0.0) | P::exit_threshold(0.36) | P::part_exit_threshold(0.6);
   const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), no_crease_test, &k); return k; }();
   const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), no_crease_test, &k); return k; }();
   // The small shape, shrunk and moved away, after the big one in the same soup.

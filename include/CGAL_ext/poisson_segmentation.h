@@ -143,6 +143,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true (`PAPER`: false)}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{denoised_geodesics}
+///     \cgalParamDescription{geodesic distances (the dual graph's edge lengths) are measured between the face centroids of the surface denoised for the crease test, so that vertex noise does not lengthen them; false: the mesh's own centroids}
+///     \cgalParamType{bool}
+///     \cgalParamDefault{true (`PAPER`: false)}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{gorelick_fraction}
 ///     \cgalParamDescription{with `GORELICK`: the main part's threshold as a fraction of the maximum signature}
 ///     \cgalParamType{double}

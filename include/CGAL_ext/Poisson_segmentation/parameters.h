@@ -112,6 +112,7 @@ enum refinement_band_t { refinement_band };
 enum refinement_convex_weight_t { refinement_convex_weight };
 enum refinement_edge_length_weighting_t { refinement_edge_length_weighting };
 enum refinement_denoised_creases_t { refinement_denoised_creases };
+enum denoised_geodesics_t { denoised_geodesics };
 enum gorelick_fraction_t { gorelick_fraction };
 enum segmentation_statistics_t { segmentation_statistics };
 enum decomposition_log_t { decomposition_log };
@@ -191,6 +192,7 @@ CGAL_EXT_NAMED_PARAMETER(refinement_band)
 CGAL_EXT_NAMED_PARAMETER(refinement_convex_weight)
 CGAL_EXT_NAMED_PARAMETER(refinement_edge_length_weighting)
 CGAL_EXT_NAMED_PARAMETER(refinement_denoised_creases)
+CGAL_EXT_NAMED_PARAMETER(denoised_geodesics)
 CGAL_EXT_NAMED_PARAMETER(gorelick_fraction)
 CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
 CGAL_EXT_NAMED_PARAMETER(decomposition_log)
@@ -324,6 +326,15 @@ constexpr bool refinement_denoised_creases = true;
 constexpr bool refinement_denoised_creases_for(Decomposition_strategy strategy)
 {
   return strategy == Decomposition_strategy::PAPER ? false : refinement_denoised_creases;
+}
+/// The dual graph's edge lengths, and so every geodesic distance, are those between the face
+/// centroids of that same denoised surface: vertex noise along the normals lengthens the mesh's
+/// own by its zigzag. Chosen on the PSB and the stability benchmark (doc/measurements.md).
+constexpr bool denoised_geodesics = true;
+/// The paper's geodesics are the mesh's own.
+constexpr bool denoised_geodesics_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? false : denoised_geodesics;
 }
 /// Gorelick et al.'s threshold: 60% of the maximum signature (paper Fig. 7).
 constexpr double gorelick_fraction = 0.6;

@@ -32,7 +32,8 @@ namespace internal {
 /// An edge of the dual graph: two faces sharing a mesh edge (border edges have none).
 struct Dual_edge
 {
-  double length = 0;             ///< distance between the two faces' centroids (see `path_length_unit`)
+  double length = 0;             ///< distance between the two faces' centroids, on the denoised surface with
+                                 ///< `denoised_geodesics` (see `path_length_unit`)
   double shared_edge_length = 0; ///< length of the mesh edge they share
   double cos_angle = 1;          ///< cosine of the angle between the face normals
   bool concave = false;          ///< the faces fold inwards at the shared edge
@@ -154,7 +155,9 @@ inline double path_length_unit(const Mesh_geometry& g)
 
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
-/// point out of the volume each shell encloses, whichever way its faces are oriented.
+/// point out of the volume each shell encloses, whichever way its faces are oriented. The
+/// centroids, normals and areas are the mesh's own; with `denoised_geodesics` the lengths are
+/// the denoised surface's.
 template <typename TriangleMesh, typename NamedParameters>
 Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np,
                             unsigned threads = 1)
@@ -245,13 +248,19 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   ends.resize(offset[ranges]);
   props.resize(offset[ranges]);
   const double length_unit = path_length_unit(geometry);
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  const bool denoised_lengths = choose_parameter(
+      get_parameter(np, internal_np::denoised_geodesics),
+      defaults::denoised_geodesics_for(choose_parameter(get_parameter(np, internal_np::decomposition_strategy),
+                                                        defaults::decomposition_strategy)));
   for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
       Dual_edge& e = props[k];
-      e.length = std::nearbyint(std::sqrt(dot3(sub(d.centroid[gi], d.centroid[fi]), sub(d.centroid[gi], d.centroid[fi]))) /
-                                length_unit) *
-                 length_unit;
+      const auto& from = denoised_lengths ? denoised_centroid[fi] : d.centroid[fi];
+      const auto& to = denoised_lengths ? denoised_centroid[gi] : d.centroid[gi];
+      e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit) * length_unit;
       const auto& a = geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))];
       const auto& b = geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))];
       e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));
