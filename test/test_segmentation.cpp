@@ -15,6 +15,8 @@
 #include <CGAL/boost/graph/copy_face_graph.h>
 
 #include <algorithm>
+#include <functional>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -470,6 +472,81 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()})
       EXPECT_EQ(from_a.path_to(target), from_b.path_to(target)) << source << " to " << target;
   }
+}
+
+TEST(Segmentation, GeodesicsAfterACutAreThoseOfAFullSearch)
+{
+  // The decomposition takes each cut part out of the search from the core and searches again
+  // only the faces whose path ran through it: the distances and the settled faces must be those
+  // of a new search on what is left, whatever is taken out (a limb, a ring that cuts the rest in
+  // two, scattered faces), and the paths real shortest paths.
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  const auto d = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const std::size_t n = d.number_of_faces();
+  const std::vector<std::size_t> sources = {n / 2, n / 2 + 1};
+  std::vector<char> allowed(n, 1);
+  CGAL_ext::internal::Geodesic_search updated(d), full(d);
+  updated.run(sources, allowed);
+  const std::vector<double> first = updated.distances();
+  const double farthest = first[updated.settled().back()];
+  CGAL_ext::internal::Geodesic_search from_far(d);
+  from_far.run({updated.settled().back()}, allowed);
+  using Removal = std::function<bool(std::size_t)>;
+  const std::vector<std::pair<std::string, Removal>> removals = {
+      {"a limb", [&](std::size_t f) { return from_far.distance(f) < 0.3 * farthest; }},
+      {"a ring", [&](std::size_t f) { return first[f] > 0.4 * farthest && first[f] < 0.45 * farthest; }},
+      {"scattered faces", [&](std::size_t f) { return f % 37 == 5; }}};
+  for(const auto& removal : removals) {
+    std::size_t taken = 0;
+    for(std::size_t f = 0; f < n; ++f)
+      if(allowed[f] && removal.second(f) && std::find(sources.begin(), sources.end(), f) == sources.end()) {
+        allowed[f] = 0;
+        ++taken;
+      }
+    ASSERT_GT(taken, 0u) << removal.first;
+    const std::vector<double> before = updated.distances();
+    updated.run_after_removal(sources, allowed);
+    full.run(sources, allowed);
+    EXPECT_EQ(updated.distances(), full.distances()) << removal.first;
+    EXPECT_NE(updated.distances(), before) << removal.first << ": some path should have run through it";
+    std::vector<std::size_t> a = updated.settled(), b = full.settled();
+    for(std::size_t i = 1; i < a.size(); ++i) ASSERT_LE(updated.distance(a[i - 1]), updated.distance(a[i])) << removal.first;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << removal.first;
+    a = updated.reached();
+    b = full.reached();
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    EXPECT_EQ(a, b) << removal.first;
+    // Whole-unit lengths add up exactly along a path.
+    for(std::size_t target = 0; target < n; target += 97) {
+      if(!allowed[target] || !(updated.distance(target) < std::numeric_limits<double>::infinity())) continue;
+      const std::vector<std::size_t> path = updated.path_to(target);
+      ASSERT_TRUE(std::find(sources.begin(), sources.end(), path.front()) != sources.end());
+      double length = 0;
+      for(std::size_t i = 1; i < path.size(); ++i) {
+        ASSERT_TRUE(allowed[path[i]]);
+        double edge = -1;
+        d.for_each_neighbour(path[i - 1], [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+          if(g == path[i]) edge = e.length;
+        });
+        ASSERT_GE(edge, 0) << "not neighbours";
+        length += edge;
+      }
+      EXPECT_EQ(length, updated.distance(target)) << removal.first << ", face " << target;
+    }
+  }
+  // The ring leaves the far side unreachable.
+  EXPECT_LT(updated.settled().size(), static_cast<std::size_t>(std::count(allowed.begin(), allowed.end(), 1)));
+  // After a search stopped at a radius, a full one.
+  updated.run(sources, allowed, 0.2 * farthest);
+  allowed[updated.settled().back()] = 0;
+  updated.run_after_removal(sources, allowed);
+  full.run(sources, allowed);
+  EXPECT_EQ(updated.distances(), full.distances());
 }
 
 TEST(Segmentation, DenoisedGeodesicsHardlyMoveUnderVertexNoise)

@@ -317,7 +317,8 @@ class Geodesic_search
 public:
   explicit Geodesic_search(const Dual_graph& d)
     : m_dual(&d), m_distance(d.number_of_faces(), std::numeric_limits<double>::infinity()),
-      m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph))
+      m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph)),
+      m_again(d.number_of_faces(), 0)
   {
     for(std::size_t f = 0; f < m_predecessor.size(); ++f) m_predecessor[f] = f;
   }
@@ -343,18 +344,59 @@ public:
         starts.push_back(static_cast<Vertex>(s));
         m_distance[s] = 0;
       }
-    if(starts.empty()) return;
-    const Graph& g = m_dual->graph;
-    const boost::filtered_graph<Graph, boost::keep_all, Allowed_vertex> fg(g, boost::keep_all(), Allowed_vertex{&allowed});
-    const Index_map index = boost::get(boost::vertex_index, g);
-    try {
-      boost::dijkstra_shortest_paths_no_init(
-          fg, starts.begin(), starts.end(), boost::make_iterator_property_map(m_predecessor.begin(), index),
-          boost::make_iterator_property_map(m_distance.begin(), index), boost::get(&Dual_edge::length, g), index,
-          std::less<double>(), boost::closed_plus<double>(), 0.0, Recorder{{}, this}, m_colour);
-    } catch(const Radius_reached&) {
-      m_exhausted = false;
+    search(starts, allowed);
+  }
+
+  /// The result of `run(sources, allowed)` after faces were taken out of the set the last search
+  /// ran on (`allowed` being what is left of it, `sources` the same): only the faces whose
+  /// shortest path ran through a face taken out are searched again, from their neighbours whose
+  /// path did not. Cutting a part off changes the paths of a few faces around it, and a full
+  /// search per cut was half of the decomposition's time on a mesh with many cuts. The
+  /// distances are those of a full search; among equally short paths, the tree may keep another.
+  void run_after_removal(const std::vector<std::size_t>& sources, const std::vector<char>& allowed)
+  {
+    if(!m_exhausted) return run(sources, allowed);
+    // The settled faces come after their predecessors: a face whose path runs through a face
+    // taken out has such a face, or a face searched again, just before it.
+    std::vector<std::size_t> again;
+    for(std::size_t f : m_settled) {
+      const std::size_t p = m_predecessor[f];
+      if(allowed[f] && p != f && (!allowed[p] || m_again[p])) {
+        m_again[f] = 1;
+        again.push_back(f);
+      }
     }
+    const auto forget = [&](std::size_t f) {
+      m_distance[f] = std::numeric_limits<double>::infinity();
+      m_predecessor[f] = f;
+      boost::put(m_colour, static_cast<Vertex>(f), boost::two_bit_white);
+    };
+    for(std::size_t f : m_reached)
+      if(!allowed[f]) forget(f);
+    for(std::size_t f : again) forget(f);
+    const auto dropped = [&](std::size_t f) { return !allowed[f] || m_again[f]; };
+    m_settled.erase(std::remove_if(m_settled.begin(), m_settled.end(), dropped), m_settled.end());
+    m_reached.erase(std::remove_if(m_reached.begin(), m_reached.end(), dropped), m_reached.end());
+    if(again.empty()) return;
+    // Each face searched again starts at its best distance through a face that is not.
+    std::vector<Vertex> starts;
+    for(std::size_t f : again) {
+      m_dual->for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+        if(!allowed[g] || m_again[g] || !(m_distance[g] + e.length < m_distance[f])) return;
+        m_distance[f] = m_distance[g] + e.length;
+        m_predecessor[f] = g;
+      });
+      if(m_distance[f] < std::numeric_limits<double>::infinity()) starts.push_back(static_cast<Vertex>(f));
+    }
+    std::vector<std::size_t> kept;
+    kept.swap(m_settled);
+    search(starts, m_again);
+    for(std::size_t f : again) m_again[f] = 0;
+    // Both lists are by nondecreasing distance.
+    std::vector<std::size_t> settled(kept.size() + m_settled.size());
+    std::merge(kept.begin(), kept.end(), m_settled.begin(), m_settled.end(), settled.begin(),
+               [&](std::size_t a, std::size_t b) { return m_distance[a] < m_distance[b]; });
+    m_settled.swap(settled);
   }
 
   /// By face index, +infinity where the last search did not reach.
@@ -376,11 +418,29 @@ public:
   }
 
 private:
+  // Dijkstra from `starts`, at the distances they have, through the faces with `allowed[f]`.
+  void search(const std::vector<Vertex>& starts, const std::vector<char>& allowed)
+  {
+    if(starts.empty()) return;
+    const Graph& g = m_dual->graph;
+    const boost::filtered_graph<Graph, boost::keep_all, Allowed_vertex> fg(g, boost::keep_all(), Allowed_vertex{&allowed});
+    const Index_map index = boost::get(boost::vertex_index, g);
+    try {
+      boost::dijkstra_shortest_paths_no_init(
+          fg, starts.begin(), starts.end(), boost::make_iterator_property_map(m_predecessor.begin(), index),
+          boost::make_iterator_property_map(m_distance.begin(), index), boost::get(&Dual_edge::length, g), index,
+          std::less<double>(), boost::closed_plus<double>(), 0.0, Recorder{{}, this}, m_colour);
+    } catch(const Radius_reached&) {
+      m_exhausted = false;
+    }
+  }
+
   const Dual_graph* m_dual;
   std::vector<double> m_distance;
   std::vector<std::size_t> m_predecessor;
   boost::two_bit_color_map<Index_map> m_colour;
   std::vector<std::size_t> m_reached, m_settled;
+  std::vector<char> m_again; // the faces `run_after_removal` searches again
   double m_radius = std::numeric_limits<double>::infinity();
   bool m_exhausted = true;
 };

@@ -340,7 +340,8 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
         remaining[f] = 0;
         candidate[f] = 0;
       }
-      core_distances_valid = false;
+      from_core.run_after_removal(sources, remaining);
+      next_far = from_core.settled().size();
     } else {
       if(p.strategy == Decomposition_strategy::PAPER) break;
       // The branch stays in the main part and offers no further far face.
