@@ -402,8 +402,11 @@ TEST(Segmentation, SamePartsOnRealMeshesUnderRotationAndTranslation)
       EXPECT_EQ(moved_parts, parts) << name << " " << motion.first;
       EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.02) << name << " " << motion.first;
     }
-    const auto scaled = segment(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, 2.0)));
-    EXPECT_EQ(scaled, reference) << name; // a power-of-two scale changes nothing at all
+    // The lengths count units of the diagonal: a scale changes nothing at all, a power of two
+    // (exact in floating point) or not.
+    for(double scale : {2.0, 3.7})
+      EXPECT_EQ(segment(transformed(m, Kernel::Aff_transformation_3(CGAL::SCALING, scale))), reference)
+          << name << " scaled by " << scale;
   }
 }
 
@@ -428,8 +431,9 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   };
   const auto a = dual_of(m), b = dual_of(turned);
   const double unit = a.second;
-  EXPECT_EQ(unit, b.second);
-  EXPECT_EQ(std::log2(unit), std::round(std::log2(unit))); // a power of two
+  EXPECT_EQ(unit, a.first.length_unit);
+  EXPECT_NEAR(unit, b.second, 1e-12 * unit);
+  EXPECT_EQ(b.second, b.first.length_unit);
   // Each length is the denoised surface's centroid distance (`denoised_geodesics`), in whole units.
   const auto geometry = geometry_of(m);
   const auto denoised = CGAL_ext::internal::denoised_points(geometry, CGAL_ext::defaults::crease_denoising_steps);
@@ -445,8 +449,8 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     a.first.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
       const auto p = centroid(f), q = centroid(g);
       const double exact = std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p), CGAL_ext::internal::sub(q, p)));
-      EXPECT_EQ(e.length / unit, std::round(e.length / unit));
-      EXPECT_LE(std::abs(e.length - exact), 0.5 * unit);
+      EXPECT_EQ(e.length, std::round(e.length)); // whole units
+      EXPECT_LE(std::abs(e.length * unit - exact), 0.5 * unit);
       ++edges;
     });
   EXPECT_GT(edges, 2 * n);
@@ -458,19 +462,27 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
       raw.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
         const auto& p = raw.centroid[f];
         const auto& q = raw.centroid[g];
-        EXPECT_LE(std::abs(e.length - std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p),
-                                                                         CGAL_ext::internal::sub(q, p)))),
+        EXPECT_LE(std::abs(e.length * unit - std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p),
+                                                                                CGAL_ext::internal::sub(q, p)))),
                   0.5 * unit);
       });
   const std::vector<char> every(n, 1);
-  CGAL_ext::internal::Geodesic_search from_a(a.first), from_b(b.first);
+  // The unit scales with the mesh: a copy turned and scaled by 3.7 counts the same units.
+  const auto c = dual_of(transformed(turned, Kernel::Aff_transformation_3(CGAL::SCALING, 3.7)));
+  EXPECT_NEAR(c.second, 3.7 * unit, 1e-12 * unit);
+  CGAL_ext::internal::Geodesic_search from_a(a.first), from_b(b.first), from_c(c.first);
   for(std::size_t source : {std::size_t(0), n / 2, n - 1}) {
     from_a.run({source}, every);
     from_b.run({source}, every);
+    from_c.run({source}, every);
     EXPECT_EQ(from_a.distances(), from_b.distances()) << source;
+    EXPECT_EQ(from_a.distances(), from_c.distances()) << source;
     EXPECT_EQ(from_a.settled(), from_b.settled()) << source;
-    for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()})
+    EXPECT_EQ(from_a.settled(), from_c.settled()) << source;
+    for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()}) {
       EXPECT_EQ(from_a.path_to(target), from_b.path_to(target)) << source << " to " << target;
+      EXPECT_EQ(from_a.path_to(target), from_c.path_to(target)) << source << " to " << target;
+    }
   }
 }
 
@@ -577,7 +589,9 @@ TEST(Segmentation, DenoisedGeodesicsHardlyMoveUnderVertexNoise)
     const auto d = CGAL_ext::internal::build_dual_graph(mesh, geometry, P::denoised_geodesics(denoised));
     CGAL_ext::internal::Geodesic_search search(d);
     search.run({0}, std::vector<char>(d.number_of_faces(), 1));
-    return search.distances();
+    std::vector<double> lengths = search.distances(); // in units of each mesh's own diagonal
+    for(double& x : lengths) x *= d.length_unit;
+    return lengths;
   };
   auto mean_relative_change = [&](bool denoised) {
     const auto clean = distances(m, denoised), moved = distances(noisy, denoised);

@@ -122,7 +122,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
 
   // Each side's band is at most `band` wide and at most half as deep as the side: the search
   // can stop at twice the band, as a side reaching beyond that has the full band.
-  const double band = p.band * std::sqrt(r.part_area);
+  const double band = p.band * std::sqrt(r.part_area) / d.length_unit; // in the distances' unit
   search.run(boundary, region, 2 * band);
   const std::vector<double>& distance = search.distances();
   double deepest[2] = {0, 0}; // main part, part: the farthest settled face

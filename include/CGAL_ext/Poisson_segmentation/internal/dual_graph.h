@@ -32,8 +32,8 @@ namespace internal {
 /// An edge of the dual graph: two faces sharing a mesh edge (border edges have none).
 struct Dual_edge
 {
-  double length = 0;             ///< distance between the two faces' centroids, on the denoised surface with
-                                 ///< `denoised_geodesics` (see `path_length_unit`)
+  double length = 0;             ///< distance between the two faces' centroids (on the denoised surface with
+                                 ///< `denoised_geodesics`), a whole number of `Dual_graph::length_unit`
   double shared_edge_length = 0; ///< length of the mesh edge they share
   double cos_angle = 1;          ///< cosine of the angle between the face normals
   bool concave = false;          ///< the faces fold inwards at the shared edge
@@ -48,6 +48,7 @@ struct Dual_graph
   Graph graph;
   std::vector<std::array<double, 3>> centroid, normal;
   std::vector<double> area;
+  double length_unit = 1; ///< of the edges' `length` and so of geodesic distances (`path_length_unit`)
 
   std::size_t number_of_faces() const { return area.size(); }
 
@@ -141,16 +142,18 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
   return p;
 }
 
-/// The unit to which the dual graph's lengths are rounded: the largest power of two at most 2^-26
-/// of the box's diagonal. Geodesic distances are then sums of whole units, exact in any order
-/// (up to 2^26 faces on a path of box diagonals), so paths of equal length in a turned or moved
-/// copy stay exactly equal and Dijkstra breaks their ties as it does for the original, where
-/// rounding would break them at random (a fifth of the answer for PSB 310, a bust, changed with the
-/// pose). Rounding moves a distance by under 10^-8 of the diagonal per face on the path.
+/// The unit in which the dual graph's lengths are counted: 2^-26 of the box's diagonal. Geodesic
+/// distances are then sums of whole numbers, exact in any order (up to 2^27 box diagonals on a
+/// path), so paths of equal length in a turned, moved or scaled copy stay exactly equal and
+/// Dijkstra breaks their ties as it does for the original, where rounding would break them at
+/// random (a fifth of the answer for PSB 310, a bust, changed with the pose). The unit scales with
+/// the mesh, so the counts do not change with the scale (a power of two, as before, kept them
+/// only at scales that are powers of two: PSB 142 scaled by 3.7 lost half its answer). Rounding
+/// moves a distance by under 10^-8 of the diagonal per face on the path.
 inline double path_length_unit(const Mesh_geometry& g)
 {
   const double diagonal = std::sqrt(dot3(sub(g.hi, g.lo), sub(g.hi, g.lo)));
-  return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(1.0, std::ilogb(diagonal) - 26) : 1.0;
+  return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(diagonal, -26) : 1.0;
 }
 
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
@@ -248,6 +251,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   ends.resize(offset[ranges]);
   props.resize(offset[ranges]);
   const double length_unit = path_length_unit(geometry);
+  d.length_unit = length_unit;
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   const bool denoised_lengths = choose_parameter(
@@ -260,7 +264,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
       Dual_edge& e = props[k];
       const auto& from = denoised_lengths ? denoised_centroid[fi] : d.centroid[fi];
       const auto& to = denoised_lengths ? denoised_centroid[gi] : d.centroid[gi];
-      e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit) * length_unit;
+      e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit);
       const auto& a = geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))];
       const auto& b = geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))];
       e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));
