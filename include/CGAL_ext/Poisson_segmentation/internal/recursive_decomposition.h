@@ -225,9 +225,10 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   const bool move_cut = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
   std::vector<char> inside(move_cut ? n : 0, 0);
   // The settled faces from the far end (farthest first): the next far face is the first that
-  // may still be one. Faces only stop being candidates between two searches from the core.
-  std::size_t next_far = 0;
-  bool core_distances_valid = false;
+  // may still be one. Between two cuts faces only stop being candidates, so the scan only moves
+  // down; after a cut the search from the core is updated and the scan starts again at the top.
+  from_core.run(sources, remaining);
+  std::size_t next_far = from_core.settled().size();
   std::vector<char> in_branch(n, 0);
   const bool test_creases = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.min_concave_share > 0;
   std::unique_ptr<Refinement_workspace> crease_workspace;
@@ -235,11 +236,6 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   std::size_t remaining_faces = component_size;
   int parts = 0;
   for(;;) {
-    if(!core_distances_valid) {
-      from_core.run(sources, remaining);
-      core_distances_valid = true;
-      next_far = from_core.settled().size();
-    }
     // The farthest candidate, the smallest face index among equally far ones.
     const std::vector<std::size_t>& settled = from_core.settled();
     while(next_far > 0 && !(candidate[settled[next_far - 1]] && remaining[settled[next_far - 1]])) --next_far;
