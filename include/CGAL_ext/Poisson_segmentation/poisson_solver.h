@@ -149,7 +149,10 @@ public:
   {
     const Grid_laplacian* current = &fine;
     std::vector<std::int32_t> number;
-    while(current->size() > 4000 && m_coarse.size() < 12) {
+    // Coarsening down to 1000 unknowns: factoring a coarsest level of up to 4000 was most of
+    // the solve on meshes of a few thousand faces (PSB 125, all five grids: 350M instructions,
+    // 144M now), for 8 to 11 iterations instead of 8.
+    while(current->size() > coarsest_size && m_coarse.size() < 12) {
       const std::array<int, 3> cn = {{(current->n[0] + 1) / 2, (current->n[1] + 1) / 2, (current->n[2] + 1) / 2}};
       std::vector<std::uint8_t> count(static_cast<std::size_t>(cn[0]) * cn[1] * cn[2], 0);
       auto coarse_lin = [&cn](int i, int j, int k) {
@@ -182,6 +185,8 @@ public:
   void apply(const std::vector<double>& r, std::vector<double>& z) const { v_cycle(0, r, z); }
 
 private:
+  static constexpr std::size_t coarsest_size = 1000;
+
   const Grid_laplacian& level(std::size_t l) const { return l == 0 ? m_fine : *m_coarse[l - 1]; }
 
   void v_cycle(std::size_t l, const std::vector<double>& b, std::vector<double>& x) const

@@ -13,6 +13,7 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <boost/graph/compressed_sparse_row_graph.hpp>
+#include <boost/graph/detail/d_ary_heap.hpp>
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/filtered_graph.hpp>
 #include <boost/graph/two_bit_color_map.hpp>
@@ -322,7 +323,7 @@ public:
   explicit Geodesic_search(const Dual_graph& d)
     : m_dual(&d), m_distance(d.number_of_faces(), std::numeric_limits<double>::infinity()),
       m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph)),
-      m_again(d.number_of_faces(), 0)
+      m_again(d.number_of_faces(), 0), m_heap_index(d.number_of_faces(), 0)
   {
     for(std::size_t f = 0; f < m_predecessor.size(); ++f) m_predecessor[f] = f;
   }
@@ -422,18 +423,29 @@ public:
   }
 
 private:
-  // Dijkstra from `starts`, at the distances they have, through the faces with `allowed[f]`.
+  // Dijkstra from `starts`, at the distances they have, through the faces with `allowed[f]`:
+  // boost::dijkstra_shortest_paths_no_init's own steps (its 4-ary heap, visitor and
+  // breadth_first_visit), with the heap's index map kept from one search to the next. That
+  // function allocates and zeroes one entry per face for every search: on PSB 305 (55k faces,
+  // a thousand short searches per grid) a fifth of all the work.
   void search(const std::vector<Vertex>& starts, const std::vector<char>& allowed)
   {
     if(starts.empty()) return;
     const Graph& g = m_dual->graph;
     const boost::filtered_graph<Graph, boost::keep_all, Allowed_vertex> fg(g, boost::keep_all(), Allowed_vertex{&allowed});
     const Index_map index = boost::get(boost::vertex_index, g);
+    const auto distance = boost::make_iterator_property_map(m_distance.begin(), index);
+    const auto predecessor = boost::make_iterator_property_map(m_predecessor.begin(), index);
+    const auto length = boost::get(&Dual_edge::length, g);
+    using Heap_index = boost::iterator_property_map<std::vector<std::size_t>::iterator, Index_map>;
+    using Queue = boost::d_ary_heap_indirect<Vertex, 4, Heap_index, decltype(distance), std::less<double>>;
+    Queue queue(distance, Heap_index(m_heap_index.begin(), index), std::less<double>());
+    boost::detail::dijkstra_bfs_visitor<Recorder, Queue, decltype(length), decltype(predecessor), decltype(distance),
+                                        boost::closed_plus<double>, std::less<double>>
+        visitor(Recorder{{}, this}, queue, length, predecessor, distance, boost::closed_plus<double>(),
+                std::less<double>(), 0.0);
     try {
-      boost::dijkstra_shortest_paths_no_init(
-          fg, starts.begin(), starts.end(), boost::make_iterator_property_map(m_predecessor.begin(), index),
-          boost::make_iterator_property_map(m_distance.begin(), index), boost::get(&Dual_edge::length, g), index,
-          std::less<double>(), boost::closed_plus<double>(), 0.0, Recorder{{}, this}, m_colour);
+      boost::breadth_first_visit(fg, starts.begin(), starts.end(), queue, visitor, m_colour);
     } catch(const Radius_reached&) {
       m_exhausted = false;
     }
@@ -445,6 +457,7 @@ private:
   boost::two_bit_color_map<Index_map> m_colour;
   std::vector<std::size_t> m_reached, m_settled;
   std::vector<char> m_again; // the faces `run_after_removal` searches again
+  std::vector<std::size_t> m_heap_index; // each queued face's place in the heap (only those are read)
   double m_radius = std::numeric_limits<double>::infinity();
   bool m_exhausted = true;
 };
