@@ -203,7 +203,9 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
           if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
           // In whole units of 2^-24, so that the flow's sums are exact in any order and cuts of
           // equal cost in a turned copy stay equal, as `path_length_unit` keeps paths.
-          cap = (std::max)(1.0, std::nearbyint(std::ldexp(cap, 24))) * std::ldexp(1.0, -24);
+          // (Scaled by a constant power of two, exactly as std::ldexp would, without its call.)
+          constexpr double steps = 16777216.0; // 2^24
+          cap = (std::max)(1.0, std::nearbyint(cap * steps)) / steps;
           add_pair(i, static_cast<std::size_t>(node[h]), cap);
         }
       } else if(region[h]) {
