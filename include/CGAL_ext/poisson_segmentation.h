@@ -202,17 +202,21 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   // Parameters first: a value out of range is refused before any work.
   const internal::Segmentation_settings settings = internal::read_segmentation_settings(np);
   Poisson_segmentation_statistics stats;
-  const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np);
-  stats.signature = r.statistics;
   auto* log = internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log));
   auto* hierarchy =
       internal::requested_output<std::vector<Segmented_part>>(get_parameter(np, internal_np::segmentation_hierarchy));
   const bool consensus =
       settings.consensus_grids > 1 && settings.method == Segmentation_method::RECURSIVE_POISSON;
-  const std::vector<int> label = consensus
-                                     ? internal::consensus_segmentation(tm, r, settings, np, stats, log, hierarchy)
-                                     : internal::segment_components(tm, r, settings, np, stats, log, hierarchy);
-  if(!consensus) stats.consensus_resolution = internal::requested_resolution(np);
+  internal::Poisson_signature_result r;
+  std::vector<int> label;
+  if(consensus) {
+    label = internal::consensus_segmentation(tm, settings, np, stats, log, hierarchy, r);
+  } else {
+    r = internal::compute_poisson_signature(tm, np);
+    stats.signature = r.statistics;
+    label = internal::segment_components(tm, r, settings, np, stats, log, hierarchy);
+    stats.consensus_resolution = internal::requested_resolution(np);
+  }
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   for(auto f : faces(tm)) put(labels, f, static_cast<Label>(label[static_cast<std::size_t>(get(fim, f))]));

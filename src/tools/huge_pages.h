@@ -8,8 +8,9 @@
 
 namespace tools {
 
-/// On glibc 2.35 or later, restarts the program once with the tunable glibc.malloc.hugetlb=1
-/// (malloc then asks for transparent huge pages), unless the environment already sets it or
+/// On glibc 2.35 or later, restarts the program once with the tunables glibc.malloc.hugetlb=1
+/// (malloc then asks for transparent huge pages) and glibc.malloc.top_pad=64 MiB (the heap
+/// grows by that much at a time), unless the environment already sets the first or
 /// CGAL_EXT_NO_HUGE_PAGES is set. Returns only when no restart happened (not Linux, an older
 /// glibc, or exec failed): the program then runs as it would have. Call first in main().
 void restart_with_huge_pages(char** argv);

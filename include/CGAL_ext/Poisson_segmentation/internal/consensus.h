@@ -88,47 +88,50 @@ struct Grid_segmentation
 };
 
 /// The labels of `settings.consensus_grids` segmentations on grids around the requested
-/// resolution, `main` being the requested grid's signature: the medoid of those that succeeded.
-/// The requested grid's failure is rethrown; another grid's (a resolution too coarse for a
-/// thin shape, say) only takes it out of the vote. Statistics, log and hierarchy are the chosen
-/// grid's, with the requested grid's signature statistics.
+/// resolution: the medoid of those that succeeded. `main` receives the requested grid's
+/// signature. The requested grid's failure is rethrown; another grid's (a resolution too
+/// coarse for a thin shape, say) only takes it out of the vote. Statistics, log and hierarchy
+/// are the chosen grid's, with the requested grid's signature statistics.
 template <typename TriangleMesh, typename NamedParameters>
-std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_signature_result& main,
-                                        const Segmentation_settings& settings, const NamedParameters& np,
-                                        Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
-                                        std::vector<Segmented_part>* hierarchy)
+std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentation_settings& settings,
+                                        const NamedParameters& np, Poisson_segmentation_statistics& stats,
+                                        std::vector<Decomposition_step>* log, std::vector<Segmented_part>* hierarchy,
+                                        Poisson_signature_result& main)
 {
-  const std::vector<int> resolutions = consensus_resolutions(requested_resolution(np), settings.consensus_grids);
+  const Signature_settings signature_settings = read_signature_settings(np);
+  const std::vector<int> resolutions = consensus_resolutions(signature_settings.resolution, settings.consensus_grids);
   std::vector<Grid_segmentation> grids(resolutions.size());
   Segmentation_settings quiet = settings;
   quiet.verbose = false;
   const auto start = std::chrono::steady_clock::now();
   // The grids differ only in the signature: the mesh's geometry, read in the same frame by each,
   // and so its dual graph are the same for all of them.
-  const Dual_graph dual = build_dual_graph(tm, main.geometry, np, main.statistics.threads);
-  const double seconds_dual_graph = seconds_since(start);
-  // One grid per thread, each thread taking the next as it finishes one (the decomposition and
-  // the refinement, most of the time, are sequential): the finest first, the requested grid,
-  // whose signature is already there, last, so that the threads end together.
-  std::vector<std::size_t> order(grids.size() - 1);
-  std::iota(order.begin(), order.end(), std::size_t(1));
+  const Mesh_geometry geometry = signature_geometry(tm, np, signature_settings);
+  const double seconds_geometry = seconds_since(start);
+  const Dual_graph dual = build_dual_graph(tm, geometry, np, signature_settings.threads);
+  const double seconds_dual_graph = seconds_since(start) - seconds_geometry;
+  // One grid per thread, each thread taking the next as it finishes one (the signature and the
+  // decomposition are sequential), the finest first so that the threads end together. The
+  // requested grid's signature is one of the tasks: computed first, on every thread, it was a
+  // fifth of the time on meshes of a few thousand faces, while the other thread waited.
+  std::vector<std::size_t> order(grids.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(),
                    [&](std::size_t a, std::size_t b) { return resolutions[a] > resolutions[b]; });
-  order.push_back(0);
-  for_each_task(grids.size(), main.statistics.threads, [&](std::size_t task) {
+  for_each_task(grids.size(), signature_settings.threads, [&](std::size_t task) {
     const std::size_t i = order[task];
     Grid_segmentation& g = grids[i];
     g.resolution = resolutions[i];
     try {
-      Grid_override one;
+      Signature_settings one = signature_settings;
       one.resolution = g.resolution;
       one.threads = 1;
-      one.quiet = true;
-      const Poisson_signature_result other = i == 0 ? Poisson_signature_result() : compute_poisson_signature(tm, np, one);
-      g.statistics.signature = main.statistics;
-      g.label = segment_components(tm, i == 0 ? main : other, i == 0 ? settings : quiet, np, g.statistics, &g.log,
-                                   &g.hierarchy, &dual);
+      one.verbose = i == 0 && signature_settings.verbose;
+      Poisson_signature_result signature = signature_on_grid(tm, np, geometry, one, i == 0 ? seconds_geometry : 0);
+      g.label = segment_components(tm, signature, i == 0 ? settings : quiet, np, g.statistics, &g.log, &g.hierarchy,
+                                   &dual);
       g.statistics.seconds_dual_graph += seconds_dual_graph;
+      if(i == 0) main = std::move(signature);
     } catch(...) {
       g.failure = std::current_exception();
     }
@@ -146,7 +149,9 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Poisson_si
     }
   const std::size_t chosen = medoid_labeling(labelings, face_areas(main.geometry));
   Grid_segmentation& g = grids[voters[chosen]];
+  main.statistics.threads = signature_settings.threads;
   stats = g.statistics;
+  stats.signature = main.statistics;
   stats.consensus_grids = voters.size();
   stats.consensus_resolution = g.resolution;
   stats.seconds_consensus = seconds_since(start);

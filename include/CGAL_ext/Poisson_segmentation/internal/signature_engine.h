@@ -53,63 +53,96 @@ struct Grid_override
   bool quiet = false;    ///< no report, whatever `verbose` says
 };
 
-template <typename TriangleMesh, typename NamedParameters>
-Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np,
-                                                   const Grid_override& grid_override = Grid_override())
+/// The signature stage's named parameters, read and checked once.
+struct Signature_settings
+{
+  int resolution = defaults::voxel_resolution;
+  Voxelizer voxelizer = defaults::voxelizer;
+  Poisson_solver solver = defaults::poisson_solver;
+  double tolerance = defaults::solver_tolerance;
+  int ring = defaults::signature_ring;
+  double max_voxels = defaults::maximum_voxels;
+  bool close_holes = defaults::close_holes;
+  double memory_limit = 0;
+  bool in_principal_frame = true;
+  bool interpolated = true;
+  unsigned threads = 1;
+  bool verbose = false;
+};
+
+template <typename NamedParameters>
+Signature_settings read_signature_settings(const NamedParameters& np, const Grid_override& grid_override = Grid_override())
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
-  const int resolution = grid_override.resolution > 0 ? grid_override.resolution : requested_resolution(np);
-  const Voxelizer method = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
-  const Poisson_solver solver = choose_parameter(get_parameter(np, internal_np::poisson_solver), defaults::poisson_solver);
-  const double tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
-  const int ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
-  const double max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
-  const bool close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
-  const double memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), defaults::memory_limit());
+  Signature_settings s;
+  s.resolution = grid_override.resolution > 0 ? grid_override.resolution : requested_resolution(np);
+  s.voxelizer = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
+  s.solver = choose_parameter(get_parameter(np, internal_np::poisson_solver), defaults::poisson_solver);
+  s.tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
+  s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
+  s.max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
+  s.close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
+  s.memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), defaults::memory_limit());
   const Decomposition_strategy strategy =
       choose_parameter(get_parameter(np, internal_np::decomposition_strategy), defaults::decomposition_strategy);
-  const bool in_principal_frame =
+  s.in_principal_frame =
       choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
-  const bool interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
-                                             defaults::interpolated_signature_for(strategy));
+  s.interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
+                                    defaults::interpolated_signature_for(strategy));
   const int requested_threads = grid_override.threads >= 0
                                     ? grid_override.threads
                                     : choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
-
-  const Stage_reporter report(!grid_override.quiet &&
-                              choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose));
-  if(ring < 0)
-    throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(ring), "signature_ring");
+  s.verbose = !grid_override.quiet && choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
+  if(s.ring < 0)
+    throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(s.ring), "signature_ring");
   if(requested_threads < 0)
     throw Invalid_input_error("the number of threads must be at least 0, got " + std::to_string(requested_threads),
                               "threads");
-  const unsigned threads = thread_count(requested_threads);
-  if(!(tolerance > 0 && tolerance < 1))
-    throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(tolerance),
+  s.threads = thread_count(requested_threads);
+  if(!(s.tolerance > 0 && s.tolerance < 1))
+    throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(s.tolerance),
                               "solver_tolerance");
+  return s;
+}
 
-  Poisson_signature_result r;
-  auto start = std::chrono::steady_clock::now();
-  r.geometry = read_mesh_geometry(tm, np);
-  r.statistics.holes_closed = r.geometry.number_of_holes;
-  r.statistics.border_edges = r.geometry.number_of_border_edges;
-  if(r.geometry.number_of_holes > 0 && !close_holes)
-    throw Invalid_input_error("the mesh is open: " + std::to_string(r.geometry.number_of_holes) + " holes, " +
-                                  std::to_string(r.geometry.number_of_border_edges) +
+/// The mesh's geometry as every grid reads it: holes counted (an open mesh is refused unless
+/// `close_holes`), moved to the shape's principal frame unless asked otherwise.
+template <typename TriangleMesh, typename NamedParameters>
+Mesh_geometry signature_geometry(const TriangleMesh& tm, const NamedParameters& np, const Signature_settings& s)
+{
+  Mesh_geometry geometry = read_mesh_geometry(tm, np);
+  if(geometry.number_of_holes > 0 && !s.close_holes)
+    throw Invalid_input_error("the mesh is open: " + std::to_string(geometry.number_of_holes) + " holes, " +
+                                  std::to_string(geometry.number_of_border_edges) +
                                   " border edges (refused: close_holes is false)",
                               "close_holes");
-  if(in_principal_frame) move_to_principal_frame(r.geometry);
+  if(s.in_principal_frame) move_to_principal_frame(geometry);
+  return geometry;
+}
+
+/// The signature on one grid (`s.resolution`) of `geometry`, which `signature_geometry` read.
+/// `seconds_geometry`, the time that took, is counted in the voxelization's.
+template <typename TriangleMesh, typename NamedParameters>
+Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedParameters& np, Mesh_geometry geometry,
+                                           const Signature_settings& s, double seconds_geometry = 0)
+{
+  const Stage_reporter report(s.verbose);
+  Poisson_signature_result r;
+  auto start = std::chrono::steady_clock::now();
+  r.geometry = std::move(geometry);
+  r.statistics.holes_closed = r.geometry.number_of_holes;
+  r.statistics.border_edges = r.geometry.number_of_border_edges;
   {
     // The grid's size is known from the box alone: refuse it before allocating anything.
-    const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry.lo, r.geometry.hi, resolution);
-    check_memory(estimated_solve_bytes(d.voxels, 0, solver), memory_limit,
+    const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry.lo, r.geometry.hi, s.resolution);
+    check_memory(estimated_solve_bytes(d.voxels, 0, s.solver), s.memory_limit,
                  "a grid of " + d.to_string() + " voxels");
   }
-  r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, resolution, max_voxels);
-  voxelize_with(method, tm, r.geometry, r.grid, np, threads);
-  r.statistics.threads = threads;
-  r.statistics.seconds_voxelize = seconds_since(start);
+  r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, s.resolution, s.max_voxels);
+  voxelize_with(s.voxelizer, tm, r.geometry, r.grid, np, s.threads);
+  r.statistics.threads = s.threads;
+  r.statistics.seconds_voxelize = seconds_geometry + seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);
   r.statistics.voxel_size = r.grid.voxel_size();
@@ -121,12 +154,12 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
          r.statistics.inside_voxels, " inside voxels, ", r.geometry.number_of_holes, " holes closed, ",
          r.statistics.seconds_voxelize, " s");
   r.statistics.estimated_bytes = estimated_solve_bytes(static_cast<double>(r.grid.number_of_voxels()),
-                                                       static_cast<double>(r.statistics.inside_voxels), solver);
-  check_memory(r.statistics.estimated_bytes, memory_limit,
+                                                       static_cast<double>(r.statistics.inside_voxels), s.solver);
+  check_memory(r.statistics.estimated_bytes, s.memory_limit,
                "solving on " + std::to_string(r.statistics.inside_voxels) + " inside voxels");
 
   start = std::chrono::steady_clock::now();
-  r.solution = solve_poisson(r.grid, solver, tolerance);
+  r.solution = solve_poisson(r.grid, s.solver, s.tolerance);
   r.statistics.seconds_solve = seconds_since(start);
   r.statistics.solver_iterations = r.solution.iterations;
   r.statistics.solver_relative_residual = r.solution.relative_residual;
@@ -137,8 +170,8 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
 
   start = std::chrono::steady_clock::now();
   const std::vector<double> vertex_values =
-      interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring, threads)
-                   : vertex_signature(r.geometry.points, r.grid, r.solution.potential, ring);
+      s.interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, s.ring, s.threads)
+                     : vertex_signature(r.geometry.points, r.grid, r.solution.potential, s.ring);
   r.face_signature = face_signature(r.geometry, vertex_values);
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();
   for(double& w : r.face_signature) w *= h2;
@@ -148,6 +181,16 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
          " thinner than a voxel (signature 0), ", seconds_since(start), " s");
   r.statistics.seconds_signature = seconds_since(start);
   return r;
+}
+
+template <typename TriangleMesh, typename NamedParameters>
+Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np,
+                                                   const Grid_override& grid_override = Grid_override())
+{
+  const Signature_settings s = read_signature_settings(np, grid_override);
+  const auto start = std::chrono::steady_clock::now();
+  Mesh_geometry geometry = signature_geometry(tm, np, s);
+  return signature_on_grid(tm, np, std::move(geometry), s, seconds_since(start));
 }
 
 } // namespace internal
