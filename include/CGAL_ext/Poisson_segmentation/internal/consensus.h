@@ -112,8 +112,8 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
   const double seconds_dual_graph = seconds_since(start) - seconds_geometry;
   // One grid per thread, each thread taking the next as it finishes one (the signature and the
   // decomposition are sequential), the finest first so that the threads end together. The
-  // requested grid's signature is one of the tasks: computed first, on every thread, it was a
-  // fifth of the time on meshes of a few thousand faces, while the other thread waited.
+  // requested grid's signature is a task like the others' (computed before them, it ran alone
+  // on one thread for a fifth of the time on meshes of a few thousand faces).
   std::vector<std::size_t> order(grids.size());
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::stable_sort(order.begin(), order.end(),

@@ -45,14 +45,6 @@ int requested_resolution(const NamedParameters& np)
   return choose_parameter(get_parameter(np, internal_np::voxel_resolution), defaults::voxel_resolution);
 }
 
-/// What a grid of the consensus (see `consensus_grids`) changes in the named parameters.
-struct Grid_override
-{
-  int resolution = 0;    ///< voxels along the longest side; 0: `voxel_resolution`'s
-  int threads = -1;      ///< -1: `threads`'
-  bool quiet = false;    ///< no report, whatever `verbose` says
-};
-
 /// The signature stage's named parameters, read and checked once.
 struct Signature_settings
 {
@@ -71,12 +63,12 @@ struct Signature_settings
 };
 
 template <typename NamedParameters>
-Signature_settings read_signature_settings(const NamedParameters& np, const Grid_override& grid_override = Grid_override())
+Signature_settings read_signature_settings(const NamedParameters& np)
 {
   using CGAL::parameters::choose_parameter;
   using CGAL::parameters::get_parameter;
   Signature_settings s;
-  s.resolution = grid_override.resolution > 0 ? grid_override.resolution : requested_resolution(np);
+  s.resolution = requested_resolution(np);
   s.voxelizer = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
   s.solver = choose_parameter(get_parameter(np, internal_np::poisson_solver), defaults::poisson_solver);
   s.tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
@@ -90,10 +82,8 @@ Signature_settings read_signature_settings(const NamedParameters& np, const Grid
       choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
   s.interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
                                     defaults::interpolated_signature_for(strategy));
-  const int requested_threads = grid_override.threads >= 0
-                                    ? grid_override.threads
-                                    : choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
-  s.verbose = !grid_override.quiet && choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
+  const int requested_threads = choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
+  s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
   if(s.ring < 0)
     throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(s.ring), "signature_ring");
   if(requested_threads < 0)
@@ -183,11 +173,11 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   return r;
 }
 
+/// The signature on the grid the named parameters ask for.
 template <typename TriangleMesh, typename NamedParameters>
-Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np,
-                                                   const Grid_override& grid_override = Grid_override())
+Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np)
 {
-  const Signature_settings s = read_signature_settings(np, grid_override);
+  const Signature_settings s = read_signature_settings(np);
   const auto start = std::chrono::steady_clock::now();
   Mesh_geometry geometry = signature_geometry(tm, np, s);
   return signature_on_grid(tm, np, std::move(geometry), s, seconds_since(start));
