@@ -174,6 +174,38 @@ TEST(Signature, InterpolatedSignatureMovesContinuouslyWithThePoint)
   EXPECT_GT(correlation(faces(true), faces(false)), 0.95);
 }
 
+TEST(Signature, FixedSizeBlockInterpolatesAsTheGenericOne)
+{
+  // The default ring's block (7^3 voxels) takes the unrolled path; any other ring the generic
+  // one. Both must give the same maximum to the last bit, and it must be a real sample's.
+  std::vector<double> block(343), along_x(7 * 7 * 6), along_xy(7 * 6 * 6);
+  unsigned state = 12345;
+  for(int trial = 0; trial < 50; ++trial) {
+    for(double& u : block) {
+      state = state * 1103515245u + 12345u;
+      u = (state >> 8) % 3 == 0 ? 0.0 : ((state >> 8) % 1000) / 37.0;
+    }
+    const double f[3] = {(trial % 7) / 7.0, (trial % 5) / 5.0, (trial % 3) / 3.0};
+    const double fixed = CGAL_ext::internal::largest_trilinear_sample<7>(block.data(), 7, f, along_x.data(), along_xy.data());
+    const double generic = CGAL_ext::internal::largest_trilinear_sample<0>(block.data(), 7, f, along_x.data(), along_xy.data());
+    EXPECT_EQ(fixed, generic) << trial;
+    // The largest sample, by direct trilinear interpolation at each of the 6^3 sample points.
+    double best = 0;
+    auto at = [&](int i, int j, int k) { return block[static_cast<std::size_t>((k * 7 + j) * 7 + i)]; };
+    for(int k = 0; k < 6; ++k)
+      for(int j = 0; j < 6; ++j)
+        for(int i = 0; i < 6; ++i) {
+          double v = 0;
+          for(int c = 0; c < 8; ++c) {
+            const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
+            v += (di ? f[0] : 1 - f[0]) * (dj ? f[1] : 1 - f[1]) * (dk ? f[2] : 1 - f[2]) * at(i + di, j + dj, k + dk);
+          }
+          best = std::max(best, v);
+        }
+    EXPECT_NEAR(fixed, best, 1e-12 * best) << trial;
+  }
+}
+
 TEST(Signature, BadParametersThrow)
 {
   const Mesh m = to_mesh(tools::make_box({{0, 0, 0}}, {{1, 1, 1}}));
