@@ -13,7 +13,7 @@ for figure in "$source"/doc/figures/*.png; do
   test -s "$html/$name" || { echo "FAIL: $name not copied into the manual"; fail=1; }
 done
 reference="$html/group__PkgPoissonSegmentationRef.html"
-for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ring principal_frame interpolated_signature \
+for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ring principal_frame interpolated_signature surface_boundary \
          maximum_voxels close_holes \
          memory_limit verbose statistics segmentation_method decomposition_strategy exit_threshold \
          core_face_selection peak_face_rule stump_boundary_ratio max_depth part_exit_threshold segmentation_hierarchy core_region_slack consensus_grids cut_window concave_cut_share \

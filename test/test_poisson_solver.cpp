@@ -4,6 +4,7 @@
 
 #include "test_support.h"
 
+#include <CGAL_ext/Poisson_segmentation/internal/surface_boundary.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
 
@@ -84,6 +85,63 @@ TEST(Poisson, AllSolversReachTheSameSolution)
       EXPECT_LT(relative_difference(s.potential, cholesky.potential), 1000 * tolerance);
     }
   }
+}
+
+// With U = 0 on the surface (Gibou et al. 2002) rather than at the outside centres, the ball's
+// potential is far nearer the exact one: the staircase error of O(h) is gone, what is left is
+// the polyhedron's (its vertices on the sphere) and O(h^2).
+TEST(Poisson, SurfaceBoundaryMatchesTheBallFarMoreClosely)
+{
+  const Mesh m = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 5));
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  for(int resolution : {32, 64}) {
+    CGAL_ext::Voxel_grid g(geometry.lo, geometry.hi, resolution);
+    CGAL_ext::internal::voxelize_by_ray_parity(geometry, geometry.closed_triangles(), g);
+    const auto terms = CGAL_ext::internal::surface_boundary_terms(geometry, geometry.closed_triangles(), g);
+    // Every voxel with an outside neighbour, and only those, gains a term.
+    std::size_t next_to_outside = 0;
+    for(int k = 1; k + 1 < g.size(2); ++k)
+      for(int j = 1; j + 1 < g.size(1); ++j)
+        for(int i = 1; i + 1 < g.size(0); ++i)
+          if(g.is_inside(i, j, k) && !(g.is_inside(i - 1, j, k) && g.is_inside(i + 1, j, k) && g.is_inside(i, j - 1, k) &&
+                                       g.is_inside(i, j + 1, k) && g.is_inside(i, j, k - 1) && g.is_inside(i, j, k + 1)))
+            ++next_to_outside;
+    EXPECT_EQ(terms.size(), next_to_outside) << resolution;
+    for(const auto& term : terms) EXPECT_TRUE(g.is_inside(term.first) && term.second > 0);
+    const auto at_centres = CGAL_ext::solve_poisson(g);
+    const auto on_surface = CGAL_ext::solve_poisson(g, Poisson_solver::MULTIGRID, CGAL_ext::defaults::solver_tolerance,
+                                                    20000, &terms);
+    EXPECT_LE(on_surface.relative_residual, CGAL_ext::defaults::solver_tolerance);
+    EXPECT_LE(on_surface.iterations, at_centres.iterations + 3); // the same multigrid preconditions it
+    const double centres_error = ball_error(g, at_centres, 1.0), surface_error = ball_error(g, on_surface, 1.0);
+    EXPECT_LT(surface_error, 0.1 * centres_error) << resolution;
+    EXPECT_LT(surface_error, 0.002) << resolution;
+  }
+}
+
+// The surface's terms change the stencil's diagonal in every solver alike.
+TEST(Poisson, AllSolversReachTheSameSolutionWithTheSurfaceBoundary)
+{
+  Mesh m;
+  REQUIRE_SAMPLE_MESH("elephant.off", m);
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  const auto g = CGAL_ext::voxelize(m, CGAL_ext::parameters::voxel_resolution(64));
+  const auto terms = CGAL_ext::internal::surface_boundary_terms(geometry, geometry.closed_triangles(), g, 2);
+  ASSERT_FALSE(terms.empty());
+  const auto cholesky = CGAL_ext::solve_poisson(g, Poisson_solver::CHOLESKY, 1e-6, 20000, &terms);
+  EXPECT_LT(cholesky.relative_residual, 1e-10);
+  for(Poisson_solver solver : {Poisson_solver::MULTIGRID, Poisson_solver::CONJUGATE_GRADIENT}) {
+    const auto s = CGAL_ext::solve_poisson(g, solver, 1e-10, 20000, &terms);
+    EXPECT_LE(s.relative_residual, 1e-10);
+    EXPECT_LT(relative_difference(s.potential, cholesky.potential), 1e-6);
+  }
+  // Nearer the surface than the centres, U is lower everywhere, and still positive inside.
+  const auto at_centres = CGAL_ext::solve_poisson(g, Poisson_solver::CHOLESKY);
+  for(std::size_t v = 0; v < g.number_of_voxels(); ++v)
+    if(g.is_inside(v)) {
+      EXPECT_GT(cholesky.potential[v], 0.0);
+      EXPECT_LE(cholesky.potential[v], at_centres.potential[v] + 1e-9);
+    }
 }
 
 TEST(Poisson, MultigridIterationsStayFewAsTheGridGrows)

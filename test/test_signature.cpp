@@ -11,9 +11,12 @@
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
+#include <CGAL/Polygon_mesh_processing/bbox.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 
 #include <map>
+#include <random>
 
 using namespace test_support;
 namespace P = CGAL_ext::parameters;
@@ -172,6 +175,36 @@ TEST(Signature, InterpolatedSignatureMovesContinuouslyWithThePoint)
     return w;
   };
   EXPECT_GT(correlation(faces(true), faces(false)), 0.95);
+}
+
+// Vertex noise of a tenth of a voxel moves the grid's box and which centres are inside. With
+// U = 0 at the outside centres, U near the surface jumps with them; with U = 0 on the surface
+// it moves with the surface, and the signature moves several times less.
+TEST(Signature, SurfaceBoundaryMovesLessUnderVertexNoise)
+{
+  const Mesh shape = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
+  Mesh noisy = shape;
+  const auto box = CGAL::Polygon_mesh_processing::bbox(shape);
+  const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+  std::mt19937 random(7);
+  std::normal_distribution<double> gauss(0.0, 0.001 * diagonal);
+  for(auto v : shape.vertices()) {
+    const auto n = CGAL::Polygon_mesh_processing::compute_vertex_normal(v, shape);
+    noisy.point(v) = shape.point(v) + gauss(random) * n;
+  }
+  auto change = [&](bool on_surface) {
+    const auto a = signature(shape, P::surface_boundary(on_surface));
+    const auto b = signature(noisy, P::surface_boundary(on_surface));
+    double moved = 0, total = 0;
+    for(std::size_t f = 0; f < a.size(); ++f) {
+      moved += std::abs(a[f] - b[f]);
+      total += a[f];
+    }
+    return moved / total;
+  };
+  const double at_centres = change(false), on_surface = change(true);
+  EXPECT_LT(on_surface, 0.6 * at_centres) << at_centres << " " << on_surface; // 0.0078 against 0.0172 here
 }
 
 TEST(Signature, FixedSizeBlockInterpolatesAsTheGenericOne)

@@ -104,7 +104,11 @@ done
 expect "any thread count: the same labels" cmp -s "$work/gen_t1.seg" "$work/gen_t3.seg"
 expect "any thread count: the same signature" cmp -s "$work/gen_t1.sig" "$work/gen_t3.sig"
 expect "any thread count: the default's labels" cmp -s "$work/gen.seg" "$work/gen_t1.seg"
+expect "the condition at the centres by default" grep -q '"surface_boundary": false' "$work/out"
 check "bad thread count" 2 "$tool" --threads -1
+check "surface boundary" 0 "$tool" --surface-boundary --json --seg "$work/gen_sb.seg" --signature "$work/gen_sb.sig"
+expect "surface boundary in the json" grep -q '"surface_boundary": true' "$work/out"
+expect "surface boundary: another signature" test -n "$(cmp "$work/gen_t1.sig" "$work/gen_sb.sig" 2>&1)"
 check "paper strategy" 0 "$tool" --strategy paper --no-refine --seg "$work/gen_paper.seg"
 check "signature only" 0 "$tool" --signature-only --seg "$work/none.seg" --signature "$work/gen.sig"
 expect "no labels in signature-only mode" test ! -e "$work/none.seg"

@@ -183,7 +183,7 @@ namespace CGAL_ext {
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
-///   \cgalParamNBegin{voxel_resolution, voxelizer, poisson_solver, solver_tolerance, signature_ring, principal_frame, interpolated_signature, maximum_voxels, close_holes, memory_limit, threads, statistics}
+///   \cgalParamNBegin{voxel_resolution, voxelizer, poisson_solver, solver_tolerance, signature_ring, principal_frame, interpolated_signature, surface_boundary, maximum_voxels, close_holes, memory_limit, threads, statistics}
 ///     \cgalParamDescription{the signature stage's, see `poisson_shape_signature()`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{vertex_point_map, geom_traits, vertex_index_map, face_index_map}

@@ -62,6 +62,9 @@ std::string usage_text()
     "  --voxel-maximum       the paper's signature, the maximum over the k-ring of voxels (default:\n"
     "                        the maximum of U interpolated around the vertex, which moves smoothly\n"
     "                        with it; the paper's strategy always uses the paper's)\n"
+    "  --surface-boundary    U = 0 on the surface between the voxel centres (default: at the outside\n"
+    "                        voxels' centres, the paper's): a more exact potential, which moves\n"
+    "                        smoothly with the surface\n"
     "  --signature FILE      write one signature value per line, in the input's face order\n"
     "  --ply FILE            write the mesh with a colour per part (per signature with --signature-only),\n"
     "                        the label as the int face property part and the signature as the float\n"
@@ -215,6 +218,8 @@ Options parse(int argc, char** argv)
       o.mesh_axes = true;
     } else if(a == "--voxel-maximum") {
       o.voxel_maximum = true;
+    } else if(a == "--surface-boundary") {
+      o.surface_boundary = true;
     } else if(a == "--no-refine") {
       o.refine = false;
     } else if(a == "--refuse-open") {
@@ -275,6 +280,11 @@ bool principal_frame(const Options& o)
 bool interpolated_signature(const Options& o)
 {
   return !o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(o.strategy);
+}
+
+bool surface_boundary(const Options& o)
+{
+  return o.surface_boundary || CGAL_ext::defaults::surface_boundary_for(o.strategy);
 }
 
 double exit_threshold(const Options& o)

@@ -33,6 +33,7 @@ struct Options
   int ring = CGAL_ext::defaults::signature_ring;
   bool mesh_axes = false;     // the grid along the mesh's axes (the strategy's default otherwise)
   bool voxel_maximum = false; // the paper's k-ring voxel maximum (likewise)
+  bool surface_boundary = false; // U = 0 on the surface between the voxel centres
   std::string signature_file, ply_file, seg_file;
   bool json = false;
   bool signature_only = false;
@@ -75,6 +76,9 @@ bool principal_frame(const Options& o);
 
 /// Whether the signature interpolates U: the strategy's default, unless --voxel-maximum.
 bool interpolated_signature(const Options& o);
+
+/// Whether U = 0 holds on the surface: --surface-boundary, or the strategy's default.
+bool surface_boundary(const Options& o);
 
 /// The exit threshold in force: the option, or the strategy's default.
 double exit_threshold(const Options& o);

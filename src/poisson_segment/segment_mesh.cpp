@@ -33,6 +33,7 @@ Mesh_result segment_mesh(const Options& o)
   const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
                             P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
                             P::principal_frame(principal_frame(o)) | P::interpolated_signature(interpolated_signature(o)) |
+                            P::surface_boundary(surface_boundary(o)) |
                             P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose) |
                             P::threads(o.threads < 0 ? CGAL_ext::defaults::threads : o.threads);
 

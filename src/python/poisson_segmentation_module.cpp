@@ -32,7 +32,7 @@ struct Parameters
   std::string poisson_solver = "multigrid";
   double solver_tolerance = CGAL_ext::defaults::solver_tolerance;
   int signature_ring = CGAL_ext::defaults::signature_ring;
-  std::optional<bool> principal_frame, interpolated_signature;
+  std::optional<bool> principal_frame, interpolated_signature, surface_boundary;
   bool close_holes = CGAL_ext::defaults::close_holes;
   std::optional<double> memory_limit;
   int threads = CGAL_ext::defaults::threads;
@@ -87,6 +87,7 @@ auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_stati
          P::solver_tolerance(p.solver_tolerance) | P::signature_ring(p.signature_ring) |
          P::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
          P::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
+         P::surface_boundary(p.surface_boundary.value_or(D::surface_boundary_for(s))) |
          P::close_holes(p.close_holes) | P::memory_limit(p.memory_limit.value_or(D::memory_limit())) |
          P::threads(p.threads) | P::verbose(p.verbose) | P::statistics(statistics);
 }
@@ -323,6 +324,7 @@ Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
     else if(key == "signature_ring") as(p.signature_ring);
     else if(key == "principal_frame") as(p.principal_frame);
     else if(key == "interpolated_signature") as(p.interpolated_signature);
+    else if(key == "surface_boundary") as(p.surface_boundary);
     else if(key == "close_holes") as(p.close_holes);
     else if(key == "memory_limit") as(p.memory_limit);
     else if(key == "threads") as(p.threads);
@@ -374,7 +376,7 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "numbers; faces: (m, 3) integers, or a sequence of polygons (triangulated inside, labels stay\n"
       "per face). parameters: the library's named parameters with its defaults (voxel_resolution=64,\n"
       "voxelizer='aabb'|'zbuffer'|'side_of_mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
-      "solver_tolerance, signature_ring, principal_frame, interpolated_signature, close_holes,\n"
+      "solver_tolerance, signature_ring, principal_frame, interpolated_signature, surface_boundary, close_holes,\n"
       "memory_limit (bytes), threads (0: every core), segmentation_method='recursive_poisson'|'gorelick',\n"
       "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
       "core_region_slack, cut_window, concave_cut_share, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"

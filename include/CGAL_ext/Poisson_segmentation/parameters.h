@@ -124,6 +124,7 @@ enum close_holes_t { close_holes };
 enum memory_limit_t { memory_limit };
 enum principal_frame_t { principal_frame };
 enum interpolated_signature_t { interpolated_signature };
+enum surface_boundary_t { surface_boundary };
 enum max_depth_t { max_depth };
 enum core_region_slack_t { core_region_slack };
 enum part_exit_threshold_t { part_exit_threshold };
@@ -206,6 +207,7 @@ CGAL_EXT_NAMED_PARAMETER(close_holes)
 CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
 CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
+CGAL_EXT_NAMED_PARAMETER(surface_boundary)
 CGAL_EXT_NAMED_PARAMETER(max_depth)
 CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
@@ -242,6 +244,12 @@ constexpr bool principal_frame = true;
 /// around it (it moves continuously with the vertex); `false` takes the maximum over the voxels
 /// of its k-ring, as the paper's Eq. 6 does, which jumps as a vertex crosses a voxel boundary.
 constexpr bool interpolated_signature = true;
+/// `true` puts U = 0 on the surface, where it crosses the axis between an inside voxel's centre
+/// and an outside neighbour's (Gibou et al. 2002), rather than at the outside centres as the
+/// paper does: on a ball U is 30-80x nearer the exact solution, and a face's signature moves
+/// 2-8x less under a tenth of a voxel of noise. Off by default: the segmentations it gives are
+/// no steadier and score no better on the PSB (doc/measurements.md, "U on the surface").
+constexpr bool surface_boundary = false;
 /// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
 /// refuses them with `Invalid_input_error`.
 constexpr bool close_holes = true;
@@ -272,6 +280,11 @@ constexpr bool principal_frame_for(Decomposition_strategy strategy)
 constexpr bool interpolated_signature_for(Decomposition_strategy strategy)
 {
   return strategy == Decomposition_strategy::PAPER ? false : interpolated_signature;
+}
+/// Likewise the boundary condition: the paper's is at the outside voxels' centres.
+constexpr bool surface_boundary_for(Decomposition_strategy strategy)
+{
+  return strategy == Decomposition_strategy::PAPER ? false : surface_boundary;
 }
 /// Likewise the core face: the paper's strategy is the paper's throughout (Eq. 10).
 constexpr Core_face_selection core_face_selection_for(Decomposition_strategy strategy)

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace CGAL_ext {
@@ -32,16 +33,19 @@ struct Poisson_solution
 namespace internal {
 
 // The 7-point Laplacian on a set of cells of a box, unknowns numbered compactly:
-// (A x)_p = scale * (6 x_p - sum of x over the inside neighbours of p).
+// (A x)_p = scale * (d_p x_p - sum of x over the inside neighbours of p), d_p = 6, or
+// `diagonal[p]` where the boundary lies between the centres (`surface_boundary_terms`).
 struct Grid_laplacian
 {
   std::array<int, 3> n = {{0, 0, 0}};
   double scale = 1;
+  std::vector<double> diagonal; // per unknown; empty: 6 for every unknown
   std::vector<std::array<int, 3>> cell;         // (i, j, k) of each unknown
   std::vector<std::array<std::int32_t, 6>> adj; // neighbouring unknowns, -1 outside
   std::vector<std::int32_t> red, black;         // unknowns by parity of i + j + k
 
   std::size_t size() const { return cell.size(); }
+  double diagonal_at(std::size_t p) const { return diagonal.empty() ? 6.0 : diagonal[p]; }
 
   // Numbers the cells flagged in `inside` (a box of n[0] x n[1] x n[2]) and links neighbours.
   template <typename Flags>
@@ -94,14 +98,15 @@ struct Grid_laplacian
   {
     y.resize(size());
     for(std::size_t p = 0; p < size(); ++p)
-      y[p] = scale * (6 * x[p] - neighbour_sum(x, p));
+      y[p] = scale * (diagonal_at(p) * x[p] - neighbour_sum(x, p));
   }
 
   // One Gauss-Seidel pass over the unknowns of one colour (they do not touch each other).
   void relax(const std::vector<std::int32_t>& colour, const std::vector<double>& b, std::vector<double>& x) const
   {
     for(std::int32_t p : colour)
-      x[static_cast<std::size_t>(p)] = (b[static_cast<std::size_t>(p)] / scale + neighbour_sum(x, static_cast<std::size_t>(p))) / 6;
+      x[static_cast<std::size_t>(p)] = (b[static_cast<std::size_t>(p)] / scale + neighbour_sum(x, static_cast<std::size_t>(p))) /
+                                       diagonal_at(static_cast<std::size_t>(p));
   }
 
   Eigen::SparseMatrix<double> assemble() const
@@ -109,7 +114,7 @@ struct Grid_laplacian
     std::vector<Eigen::Triplet<double>> t;
     t.reserve(7 * size());
     for(std::size_t p = 0; p < size(); ++p) {
-      t.emplace_back(static_cast<int>(p), static_cast<int>(p), 6 * scale);
+      t.emplace_back(static_cast<int>(p), static_cast<int>(p), diagonal_at(p) * scale);
       for(std::int32_t q : adj[p])
         if(q >= 0) t.emplace_back(static_cast<int>(p), q, -scale);
     }
@@ -285,9 +290,12 @@ int conjugate_gradient(const Grid_laplacian& A, const std::vector<double>& b, co
 /// Solves `Delta U = -1` on the inside voxels of `grid` with `U = 0` outside (7-point stencil,
 /// h = 1) to the relative residual `tolerance` with the chosen solver. All solvers reach the same
 /// solution to that tolerance. The iterative solvers give up after `max_iterations` and report
-/// the residual they reached in `Poisson_solution::relative_residual`.
+/// the residual they reached in `Poisson_solution::relative_residual`. With `boundary_terms`
+/// (voxel index, what its diagonal gains; `internal::surface_boundary_terms`), U = 0 holds on
+/// the surface between the centres rather than at the outside centres.
 inline Poisson_solution solve_poisson(const Voxel_grid& grid, Poisson_solver solver = defaults::poisson_solver,
-                                      double tolerance = defaults::solver_tolerance, int max_iterations = 20000)
+                                      double tolerance = defaults::solver_tolerance, int max_iterations = 20000,
+                                      const std::vector<std::pair<std::size_t, double>>* boundary_terms = nullptr)
 {
   Poisson_solution result;
   result.potential.assign(grid.number_of_voxels(), 0.0);
@@ -295,6 +303,11 @@ inline Poisson_solution solve_poisson(const Voxel_grid& grid, Poisson_solver sol
   std::vector<std::int32_t> number;
   A.build(grid.sizes(), grid.inside_flags(), 1.0, number);
   if(A.size() == 0) return result;
+  if(boundary_terms && !boundary_terms->empty()) {
+    A.diagonal.assign(A.size(), 6.0);
+    for(const auto& term : *boundary_terms)
+      if(number[term.first] >= 0) A.diagonal[static_cast<std::size_t>(number[term.first])] += term.second;
+  }
 
   const std::vector<double> b(A.size(), 1.0);
   std::vector<double> x;

@@ -12,6 +12,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/principal_frame.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
+#include <CGAL_ext/Poisson_segmentation/internal/surface_boundary.h>
 #include <CGAL_ext/Poisson_segmentation/internal/voxelizers.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
@@ -58,6 +59,7 @@ struct Signature_settings
   double memory_limit = 0;
   bool in_principal_frame = true;
   bool interpolated = true;
+  bool surface_boundary = true;
   unsigned threads = 1;
   bool verbose = false;
 };
@@ -82,6 +84,8 @@ Signature_settings read_signature_settings(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
   s.interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
                                     defaults::interpolated_signature_for(strategy));
+  s.surface_boundary =
+      choose_parameter(get_parameter(np, internal_np::surface_boundary), defaults::surface_boundary_for(strategy));
   const int requested_threads = choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
   s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
   if(s.ring < 0)
@@ -149,7 +153,10 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
                "solving on " + std::to_string(r.statistics.inside_voxels) + " inside voxels");
 
   start = std::chrono::steady_clock::now();
-  r.solution = solve_poisson(r.grid, s.solver, s.tolerance);
+  std::vector<std::pair<std::size_t, double>> boundary_terms;
+  if(s.surface_boundary)
+    boundary_terms = surface_boundary_terms(r.geometry, r.geometry.closed_triangles(), r.grid, s.threads);
+  r.solution = solve_poisson(r.grid, s.solver, s.tolerance, 20000, s.surface_boundary ? &boundary_terms : nullptr);
   r.statistics.seconds_solve = seconds_since(start);
   r.statistics.solver_iterations = r.solution.iterations;
   r.statistics.solver_relative_residual = r.solution.relative_residual;
