@@ -128,6 +128,9 @@ TEST(Poisson, AllSolversReachTheSameSolutionWithTheSurfaceBoundary)
   const auto g = CGAL_ext::voxelize(m, CGAL_ext::parameters::voxel_resolution(64));
   const auto terms = CGAL_ext::internal::surface_boundary_terms(geometry, geometry.closed_triangles(), g, 2);
   ASSERT_FALSE(terms.empty());
+  // Any number of threads sums each voxel's terms in the same order: the same terms to the bit.
+  for(unsigned threads : {1u, 3u})
+    EXPECT_TRUE(terms == CGAL_ext::internal::surface_boundary_terms(geometry, geometry.closed_triangles(), g, threads));
   const auto cholesky = CGAL_ext::solve_poisson(g, Poisson_solver::CHOLESKY, 1e-6, 20000, &terms);
   EXPECT_LT(cholesky.relative_residual, 1e-10);
   for(Poisson_solver solver : {Poisson_solver::MULTIGRID, Poisson_solver::CONJUGATE_GRADIENT}) {

@@ -39,8 +39,9 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
                        const Voxel_grid& grid, unsigned threads = 1)
 {
   const double h = grid.voxel_size();
-  // Extra diagonal per voxel, dense for the accumulation over three axes (one float per voxel).
-  std::vector<float> extra(grid.number_of_voxels(), 0.0f);
+  // Each pair's term, axis by axis, then summed per voxel: a sparse list, as a dense one would
+  // cost bytes per voxel of grids that only need them per boundary voxel.
+  std::vector<std::pair<std::size_t, double>> pairs;
   for(int axis = 0; axis < 3; ++axis) {
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
     const int na = grid.size(a), nb = grid.size(b), n = grid.size(axis);
@@ -86,8 +87,10 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
       }
     }
     // Each line's inside centres next to an outside one take the crossing nearest them between
-    // the two. Lines write their own voxels.
-    for_each_range(static_cast<std::size_t>(na) * nb, threads, 256, [&](std::size_t begin, std::size_t end, std::size_t) {
+    // the two. Lines are independent; their terms are gathered in the lines' order.
+    const auto terms = concatenate_ranges<std::pair<std::size_t, double>>(
+        static_cast<std::size_t>(na) * nb, threads, 256,
+        [&](std::size_t begin, std::size_t end, std::vector<std::pair<std::size_t, double>>& out) {
       std::array<int, 3> c;
       auto voxel = [&](int i) {
         c[axis] = i;
@@ -116,16 +119,27 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
               if(k != first && x - *(k - 1) < nearest) nearest = x - *(k - 1);
             }
             const double theta = (std::max)(min_boundary_fraction, nearest / h);
-            extra[v] += static_cast<float>(1 / theta - 1);
+            out.emplace_back(v, 1 / theta - 1);
           }
         }
       }
     });
+    pairs.insert(pairs.end(), terms.begin(), terms.end());
   }
-  std::vector<std::pair<std::size_t, double>> terms;
-  for(std::size_t v = 0; v < extra.size(); ++v)
-    if(extra[v] > 0) terms.emplace_back(v, extra[v]);
-  return terms;
+  // By voxel, each voxel's terms in the order made (axis by axis), so that their sum is the same
+  // for any number of threads.
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const std::pair<std::size_t, double>& x, const std::pair<std::size_t, double>& y) { return x.first < y.first; });
+  std::vector<std::pair<std::size_t, double>> summed;
+  for(const auto& p : pairs) {
+    if(!summed.empty() && summed.back().first == p.first) summed.back().second += p.second;
+    else summed.push_back(p);
+  }
+  // A pair whose crossing lies at the outside centre itself (theta = 1) adds nothing.
+  summed.erase(std::remove_if(summed.begin(), summed.end(),
+                              [](const std::pair<std::size_t, double>& p) { return !(p.second > 0); }),
+               summed.end());
+  return summed;
 }
 
 } // namespace internal
