@@ -59,7 +59,7 @@ struct Signature_settings
   double memory_limit = 0;
   bool in_principal_frame = true;
   bool interpolated = true;
-  bool surface_boundary = true;
+  bool surface_boundary = defaults::surface_boundary;
   unsigned threads = 1;
   bool verbose = false;
 };
