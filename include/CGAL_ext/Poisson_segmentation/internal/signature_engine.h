@@ -57,8 +57,8 @@ struct Signature_settings
   double max_voxels = defaults::maximum_voxels;
   bool close_holes = defaults::close_holes;
   double memory_limit = 0;
-  bool in_principal_frame = true;
-  bool interpolated = true;
+  bool in_principal_frame = defaults::principal_frame;
+  bool interpolated = defaults::interpolated_signature;
   bool surface_boundary = defaults::surface_boundary;
   unsigned threads = 1;
   bool verbose = false;
@@ -156,7 +156,7 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   std::vector<std::pair<std::size_t, double>> boundary_terms;
   if(s.surface_boundary)
     boundary_terms = surface_boundary_terms(r.geometry, r.geometry.closed_triangles(), r.grid, s.threads);
-  r.solution = solve_poisson(r.grid, s.solver, s.tolerance, 20000, s.surface_boundary ? &boundary_terms : nullptr);
+  r.solution = solve_poisson(r.grid, s.solver, s.tolerance, 20000, &boundary_terms);
   r.statistics.seconds_solve = seconds_since(start);
   r.statistics.solver_iterations = r.solution.iterations;
   r.statistics.solver_relative_residual = r.solution.relative_residual;

@@ -45,47 +45,35 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
   for(int axis = 0; axis < 3; ++axis) {
     const int a = (axis + 1) % 3, b = (axis + 2) % 3;
     const int na = grid.size(a), nb = grid.size(b), n = grid.size(axis);
-    // The crossings of every grid line along `axis` (through the centres in a and b), as
-    // compressed rows: each triangle adds its depth to each line whose point it covers.
-    auto line_range = [&](int along, double lo, double hi, int& first, int& last) {
+    // The crossings of every grid line along `axis` (through the centres in a and b): each
+    // triangle's depth at each line whose point it covers, sorted by line, then by depth.
+    auto line_range = [&](int along, const std::array<double, 3>& x, int& first, int& last) {
+      const double lo = (std::min)({x[0], x[1], x[2]}), hi = (std::max)({x[0], x[1], x[2]});
       first = (std::max)(0, static_cast<int>(std::ceil((lo - grid.origin()[along]) / h - 0.5)));
       last = (std::min)(grid.size(along) - 1, static_cast<int>(std::floor((hi - grid.origin()[along]) / h - 0.5)));
     };
-    std::vector<std::size_t> offset(static_cast<std::size_t>(na) * nb + 1, 0);
-    std::vector<Projected_triangle> projected;
-    projected.reserve(triangles.size());
+    std::vector<std::pair<std::size_t, double>> crossings; // line, depth
     for(const auto& t : triangles) {
-      Projected_triangle pt(geometry, t, axis);
+      const Projected_triangle pt(geometry, t, axis);
       if(pt.degenerate) continue;
       int ia0, ia1, ib0, ib1;
-      line_range(a, (std::min)({pt.u[0], pt.u[1], pt.u[2]}), (std::max)({pt.u[0], pt.u[1], pt.u[2]}), ia0, ia1);
-      line_range(b, (std::min)({pt.v[0], pt.v[1], pt.v[2]}), (std::max)({pt.v[0], pt.v[1], pt.v[2]}), ib0, ib1);
-      if(ia0 > ia1 || ib0 > ib1) continue;
-      bool covers = false;
+      line_range(a, pt.u, ia0, ia1);
+      line_range(b, pt.v, ib0, ib1);
       for(int ib = ib0; ib <= ib1; ++ib)
-        for(int ia = ia0; ia <= ia1; ++ia)
-          if(pt.covers_closed(grid.centre(a, ia), grid.centre(b, ib))) {
-            ++offset[static_cast<std::size_t>(ia) + static_cast<std::size_t>(na) * ib + 1];
-            covers = true;
-          }
-      if(covers) projected.push_back(pt);
+        for(int ia = ia0; ia <= ia1; ++ia) {
+          const double u = grid.centre(a, ia), v = grid.centre(b, ib);
+          if(pt.covers_closed(u, v))
+            crossings.emplace_back(static_cast<std::size_t>(ia) + static_cast<std::size_t>(na) * ib, pt.depth_at(u, v));
+        }
+    }
+    std::sort(crossings.begin(), crossings.end());
+    std::vector<std::size_t> offset(static_cast<std::size_t>(na) * nb + 1, 0);
+    std::vector<double> depth(crossings.size());
+    for(std::size_t c = 0; c < crossings.size(); ++c) {
+      ++offset[crossings[c].first + 1];
+      depth[c] = crossings[c].second;
     }
     for(std::size_t l = 0; l + 1 < offset.size(); ++l) offset[l + 1] += offset[l];
-    std::vector<double> depth(offset.back());
-    {
-      std::vector<std::size_t> fill(offset.begin(), offset.end() - 1);
-      for(const Projected_triangle& pt : projected) {
-        int ia0, ia1, ib0, ib1;
-        line_range(a, (std::min)({pt.u[0], pt.u[1], pt.u[2]}), (std::max)({pt.u[0], pt.u[1], pt.u[2]}), ia0, ia1);
-        line_range(b, (std::min)({pt.v[0], pt.v[1], pt.v[2]}), (std::max)({pt.v[0], pt.v[1], pt.v[2]}), ib0, ib1);
-        for(int ib = ib0; ib <= ib1; ++ib)
-          for(int ia = ia0; ia <= ia1; ++ia) {
-            const double u = grid.centre(a, ia), v = grid.centre(b, ib);
-            if(pt.covers_closed(u, v))
-              depth[fill[static_cast<std::size_t>(ia) + static_cast<std::size_t>(na) * ib]++] = pt.depth_at(u, v);
-          }
-      }
-    }
     // Each line's inside centres next to an outside one take the crossing nearest them between
     // the two. Lines are independent; their terms are gathered in the lines' order.
     const auto terms = concatenate_ranges<std::pair<std::size_t, double>>(
@@ -97,10 +85,9 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
         return grid.index(c[0], c[1], c[2]);
       };
       for(std::size_t line = begin; line < end; ++line) {
-        double* first = depth.data() + offset[line];
-        double* last = depth.data() + offset[line + 1];
+        const double* first = depth.data() + offset[line];
+        const double* last = depth.data() + offset[line + 1];
         if(first == last) continue;
-        std::sort(first, last);
         c[a] = static_cast<int>(line % static_cast<std::size_t>(na));
         c[b] = static_cast<int>(line / static_cast<std::size_t>(na));
         for(int i = 0; i < n; ++i) {
@@ -119,7 +106,7 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
               if(k != first && x - *(k - 1) < nearest) nearest = x - *(k - 1);
             }
             const double theta = (std::max)(min_boundary_fraction, nearest / h);
-            out.emplace_back(v, 1 / theta - 1);
+            if(theta < 1) out.emplace_back(v, 1 / theta - 1); // 1: the condition at the centre
           }
         }
       }
@@ -135,10 +122,6 @@ surface_boundary_terms(const Mesh_geometry& geometry, const std::vector<std::arr
     if(!summed.empty() && summed.back().first == p.first) summed.back().second += p.second;
     else summed.push_back(p);
   }
-  // A pair whose crossing lies at the outside centre itself (theta = 1) adds nothing.
-  summed.erase(std::remove_if(summed.begin(), summed.end(),
-                              [](const std::pair<std::size_t, double>& p) { return !(p.second > 0); }),
-               summed.end());
   return summed;
 }
 
