@@ -9,6 +9,7 @@
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
@@ -958,6 +959,44 @@ TEST(Consensus, TheMedoidIsTheLabelingNearestTheOthers)
   EXPECT_EQ(CGAL_ext::internal::medoid_labeling({{0, 1, 2, 3, 4, 5}}, area), 0u);
 }
 
+TEST(Consensus, SpreadIsTheMeanDisagreementOverAllPairs)
+{
+  std::mt19937 random(11);
+  const std::size_t n = 30;
+  std::vector<double> area(n);
+  for(double& a : area) a = 0.5 + (random() % 10) / 4.0;
+  std::vector<std::vector<int>> labelings(4, std::vector<int>(n));
+  for(auto& l : labelings)
+    for(int& x : l) x = static_cast<int>(random() % 3);
+  double sum = 0;
+  for(std::size_t i = 0; i < 4; ++i)
+    for(std::size_t j = i + 1; j < 4; ++j) sum += CGAL_ext::internal::labeling_disagreement(labelings[i], labelings[j], area);
+  double spread = -1;
+  CGAL_ext::internal::medoid_labeling(labelings, area, &spread);
+  EXPECT_NEAR(spread, sum / 6, 1e-15);
+  CGAL_ext::internal::medoid_labeling({labelings[0]}, area, &spread);
+  EXPECT_EQ(spread, 0.0);
+}
+
+TEST(Consensus, SupportCountsTheLabelingsThatMakeAPart)
+{
+  using CGAL_ext::internal::part_support;
+  const std::vector<double> unit(6, 1.0);
+  const std::vector<int> labels = {0, 0, 0, 1, 1, 2};
+  // Itself: every part once. Names do not matter.
+  EXPECT_EQ(part_support(labels, {labels, {2, 2, 2, 0, 0, 1}}, unit), (std::vector<int>{2, 2, 2}));
+  // Part 1 = {3, 4} against {3, 4, 5}: Jaccard 2/3, a match; part 2 = {5} against it: 1/3, none.
+  EXPECT_EQ(part_support(labels, {{0, 0, 0, 1, 1, 1}}, unit), (std::vector<int>{1, 1, 0}));
+  // Exactly 1/2 matches: part 1 against {4}, part 2 against {3, 5}.
+  EXPECT_EQ(part_support(labels, {{0, 0, 0, 1, 2, 1}}, unit), (std::vector<int>{1, 1, 1}));
+  // Part 0 against {0, 1, 4, 5}: 2/5; part 1 against {2, 3}: 1/3; part 2 against {0, 1, 4, 5}: 1/4.
+  EXPECT_EQ(part_support(labels, {{0, 0, 1, 1, 0, 0}}, unit), (std::vector<int>{0, 0, 0}));
+  // By area, not by face count: {3, 4, 5} against {5} is 1/3 by count, 5/7 when face 5 weighs 5.
+  const std::vector<double> area = {1, 1, 1, 1, 1, 5};
+  EXPECT_EQ(part_support({0, 0, 0, 1, 1, 1}, {{0, 0, 0, 0, 0, 1}}, unit), (std::vector<int>{1, 0}));
+  EXPECT_EQ(part_support({0, 0, 0, 1, 1, 1}, {{0, 0, 0, 0, 0, 1}}, area), (std::vector<int>{1, 1}));
+}
+
 TEST(Consensus, TheLabelsAreThoseOfOneGridAndDoNotDependOnThreads)
 {
   // The consensus keeps one grid's segmentation as it is: the same labels as that grid alone,
@@ -977,6 +1016,31 @@ TEST(Consensus, TheLabelsAreThoseOfOneGridAndDoNotDependOnThreads)
         << name << " at resolution " << stats.consensus_resolution;
     EXPECT_EQ(alone.consensus_resolution, stats.consensus_resolution);
     EXPECT_EQ(stats.parts, alone.parts);
+    // The spread and the parts' support, against the five grids segmented one by one.
+    std::vector<CGAL_ext::Segmented_part> tree, single_tree;
+    segment(m, P::segmentation_hierarchy(&tree));
+    segment(m, P::consensus_grids(1) | P::segmentation_hierarchy(&single_tree));
+    std::vector<std::vector<int>> each;
+    for(int resolution : grids) {
+      const auto l = segment(m, P::consensus_grids(1) | P::voxel_resolution(resolution));
+      each.emplace_back(l.begin(), l.end());
+    }
+    std::vector<double> area;
+    for(auto f : faces(m)) area.push_back(CGAL::Polygon_mesh_processing::face_area(f, m));
+    double spread = 0;
+    CGAL_ext::internal::medoid_labeling(each, area, &spread);
+    EXPECT_NEAR(stats.consensus_spread, spread, 1e-9) << name;
+    EXPECT_GE(stats.consensus_spread, 0.0);
+    EXPECT_LT(stats.consensus_spread, 0.5);
+    const std::vector<int> support =
+        CGAL_ext::internal::part_support(std::vector<int>(labels.begin(), labels.end()), each, area);
+    ASSERT_EQ(tree.size(), stats.parts);
+    for(const CGAL_ext::Segmented_part& part : tree) {
+      EXPECT_EQ(part.support, support[part.label]) << name << ", part " << part.label;
+      EXPECT_GE(part.support, 1); // its own grid has it
+      EXPECT_LE(part.support, 5);
+    }
+    for(const CGAL_ext::Segmented_part& part : single_tree) EXPECT_EQ(part.support, 1);
     for(int threads : {2, 3}) EXPECT_EQ(segment(m, P::threads(threads)), labels) << name << ", " << threads << " threads";
   }
 }

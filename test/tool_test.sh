@@ -105,6 +105,7 @@ expect "any thread count: the same labels" cmp -s "$work/gen_t1.seg" "$work/gen_
 expect "any thread count: the same signature" cmp -s "$work/gen_t1.sig" "$work/gen_t3.sig"
 expect "any thread count: the default's labels" cmp -s "$work/gen.seg" "$work/gen_t1.seg"
 expect "the condition at the centres by default" grep -q '"surface_boundary": false' "$work/out"
+expect "the grids' spread in the json" grep -q '"consensus_spread": [0-9]' "$work/out"
 check "bad thread count" 2 "$tool" --threads -1
 check "surface boundary" 0 "$tool" --surface-boundary --json --seg "$work/gen_sb.seg" --signature "$work/gen_sb.sig"
 expect "surface boundary in the json" grep -q '"surface_boundary": true' "$work/out"
@@ -137,6 +138,8 @@ for p in h["parts"]:
     assert all(seg[f] == p["label"] for f in p["faces"])
     assert (p["parent"] == -1) == (p["level"] == 1)
     assert p["parent"] < p["label"]
+    assert 1 <= p["support"] <= 5
+assert h["parts"][0]["support"] == 5
 assert sum(len(p["faces"]) for p in h["parts"]) == len(seg)' "$work/e.json" "$work/e3.seg"
   fi
   # Outputs that carry the parts: PLY face properties, OBJ groups, a mesh per part.

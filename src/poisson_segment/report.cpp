@@ -29,7 +29,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
         .add("max_depth", max_depth(o))
         .add("levels", stats.levels)
         .add("consensus_grids", static_cast<int>(stats.consensus_grids))
-        .add("consensus_resolution", stats.consensus_resolution);
+        .add("consensus_resolution", stats.consensus_resolution)
+        .add("consensus_spread", stats.consensus_spread);
   j.add("resolution", o.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)

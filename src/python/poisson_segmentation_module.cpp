@@ -225,6 +225,7 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
       d["parent"] = part.parent;
       d["level"] = part.level;
       d["w_diff"] = part.w_diff;
+      d["support"] = part.support;
       d["faces"] = to_numpy(faces_of[part.label]);
       parts.append(d);
     }
@@ -241,6 +242,7 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     stats["seconds_refinement"] = statistics.seconds_refinement;
     stats["consensus_grids"] = statistics.consensus_grids;
     stats["consensus_resolution"] = statistics.consensus_resolution;
+    stats["consensus_spread"] = statistics.consensus_spread;
     stats["seconds_consensus"] = statistics.seconds_consensus;
   }
   py::list tuple_items;
@@ -381,7 +383,7 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
       "core_region_slack, cut_window, concave_cut_share, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
       "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"
-      "w_diff, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"
+      "w_diff, support, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"
       "input with the library's message.");
   m.def(
       "signature",

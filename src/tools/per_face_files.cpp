@@ -65,7 +65,7 @@ void stage_hierarchy(Output_files& files, const std::string& path, const std::ve
     for(std::size_t i = 0; i < parts.size(); ++i) {
       Json_object part;
       part.add("label", parts[i].label).add("parent", parts[i].parent).add("level", parts[i].level);
-      part.add("w_diff", parts[i].w_diff).add("faces", faces[i]);
+      part.add("w_diff", parts[i].w_diff).add("support", parts[i].support).add("faces", faces[i]);
       out << part.str() << (i + 1 < parts.size() ? ",\n" : "\n");
     }
     out << "]}\n";

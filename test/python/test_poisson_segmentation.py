@@ -91,6 +91,8 @@ def test_hierarchy_and_statistics(torso):
     for p in parts:
         assert np.all(labels[p["faces"]] == p["label"])
         assert (p["parent"] == -1) == (p["level"] == 1)
+        assert 1 <= p["support"] <= stats["consensus_grids"]
+    assert 0 <= stats["consensus_spread"] < 0.5
     assert stats["parts"] == labels.max() + 1 and stats["components"] == 1
     assert stats["signature"]["inside_voxels"] > 0
     only_stats = ps.segment(v, f, return_statistics=True)

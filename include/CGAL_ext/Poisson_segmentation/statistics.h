@@ -57,6 +57,10 @@ struct Segmented_part
   int level = 1;
   std::size_t faces = 0;   ///< faces with this very label (descendants excluded)
   double w_diff = 0;       ///< of the cut that made it (Eq. 12); 0 for a main part of level 1
+  /// Grids of the consensus (`consensus_grids`) whose segmentation has this part, itself
+  /// included: a part with an area Jaccard index of at least 1/2 with it; 1 with one grid.
+  /// Parts that every grid makes survive noise (`doc/measurements.md`), those of one or two rarely.
+  int support = 1;
 };
 
 /// What the boundary refinement (paper section 6) did to one part.
@@ -84,6 +88,10 @@ struct Poisson_segmentation_statistics
   std::size_t consensus_grids = 1;             ///< grids whose segmentations voted (`consensus_grids`)
   int consensus_resolution = 0;                ///< the resolution of the grid whose labels were kept
   double seconds_consensus = 0;                ///< all the grids' segmentations, wall clock (0 for one grid)
+  /// Mean 1 - Rand index (area-weighted) between the voting grids' labels, pair by pair (0 for
+  /// one grid): how far the answer is from every decision's knife edge; a mesh whose grids
+  /// disagree also changes most under noise, bending and remeshing (`doc/measurements.md`).
+  double consensus_spread = 0;
 };
 
 } // namespace CGAL_ext

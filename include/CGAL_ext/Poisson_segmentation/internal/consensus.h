@@ -62,18 +62,51 @@ inline double labeling_disagreement(const std::vector<int>& a, const std::vector
   return (together_a + together_b - 2 * together_both) / (total * total);
 }
 
-/// The labeling with the least total disagreement with the others (the first on ties).
-inline std::size_t medoid_labeling(const std::vector<std::vector<int>>& labelings, const std::vector<double>& area)
+/// The labeling with the least total disagreement with the others (the first on ties), and
+/// the mean disagreement over all pairs in `spread` when given.
+inline std::size_t medoid_labeling(const std::vector<std::vector<int>>& labelings, const std::vector<double>& area,
+                                   double* spread = nullptr)
 {
   const std::size_t k = labelings.size();
   std::vector<double> cost(k, 0.0);
+  double sum = 0;
   for(std::size_t i = 0; i < k; ++i)
     for(std::size_t j = i + 1; j < k; ++j) {
       const double d = labeling_disagreement(labelings[i], labelings[j], area);
       cost[i] += d;
       cost[j] += d;
+      sum += d;
     }
+  if(spread) *spread = k > 1 ? sum / (0.5 * k * (k - 1)) : 0.0;
   return static_cast<std::size_t>(std::min_element(cost.begin(), cost.end()) - cost.begin());
+}
+
+/// Per label of `labels`, how many of `labelings` have a part that matches it: an area Jaccard
+/// index |P & Q| / |P | Q| of at least 1/2 (at most two parts can match one that way, and then
+/// only at exactly 1/2; either counts once).
+inline std::vector<int> part_support(const std::vector<int>& labels, const std::vector<std::vector<int>>& labelings,
+                                     const std::vector<double>& area)
+{
+  const int k = labels.empty() ? 0 : *std::max_element(labels.begin(), labels.end()) + 1;
+  std::vector<int> support(k, 0);
+  for(const std::vector<int>& other : labelings) {
+    const int ko = other.empty() ? 0 : *std::max_element(other.begin(), other.end()) + 1;
+    std::vector<double> in_a(k, 0.0), in_b(ko, 0.0), in_both(static_cast<std::size_t>(k) * ko, 0.0);
+    for(std::size_t f = 0; f < labels.size(); ++f) {
+      in_a[labels[f]] += area[f];
+      in_b[other[f]] += area[f];
+      in_both[static_cast<std::size_t>(labels[f]) * ko + other[f]] += area[f];
+    }
+    for(int l = 0; l < k; ++l)
+      for(int m = 0; m < ko; ++m) {
+        const double both = in_both[static_cast<std::size_t>(l) * ko + m];
+        if(both > 0 && 2 * both >= in_a[l] + in_b[m] - both) {
+          ++support[l];
+          break;
+        }
+      }
+  }
+  return support;
 }
 
 /// One grid's segmentation, with what it reports.
@@ -147,19 +180,27 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
       voters.push_back(i);
       labelings.push_back(grids[i].label);
     }
-  const std::size_t chosen = medoid_labeling(labelings, face_areas(main.geometry));
+  const std::vector<double> area = face_areas(main.geometry);
+  double spread = 0;
+  const std::size_t chosen = medoid_labeling(labelings, area, &spread);
   Grid_segmentation& g = grids[voters[chosen]];
+  const std::vector<int> support = part_support(g.label, labelings, area);
+  for(Segmented_part& part : g.hierarchy) part.support = support[part.label];
   main.statistics.threads = signature_settings.threads;
   stats = g.statistics;
   stats.signature = main.statistics;
   stats.consensus_grids = voters.size();
   stats.consensus_resolution = g.resolution;
   stats.seconds_consensus = seconds_since(start);
+  stats.consensus_spread = spread;
   std::ostringstream votes;
   for(std::size_t v = 0; v < voters.size(); ++v)
     votes << (v ? ", " : "") << grids[voters[v]].resolution << ": " << grids[voters[v]].statistics.parts;
+  std::ostringstream supports;
+  for(const Segmented_part& part : g.hierarchy) supports << (part.label ? " " : "") << part.support;
   Stage_reporter(settings.verbose)("consensus: ", voters.size(), " grids voted (resolution: parts ", votes.str(),
-                                   "), the labels of resolution ", g.resolution, ", ", stats.seconds_consensus, " s");
+                                   "), the labels of resolution ", g.resolution, ", spread ", spread,
+                                   ", support per part ", supports.str(), ", ", stats.seconds_consensus, " s");
   if(log) *log = std::move(g.log);
   if(hierarchy) *hierarchy = std::move(g.hierarchy);
   return std::move(g.label);
