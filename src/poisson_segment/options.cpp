@@ -44,7 +44,7 @@ std::string usage_text()
     "                        the labels that agree best with the others' (default " << D::consensus_grids << "; 1 with\n"
     "                        --strategy paper; 1: one grid, about 3x faster, less steady)\n"
     "  --hierarchy FILE      write the parts' hierarchy as JSON: per label its parent, level,\n"
-    "                        w_diff and input faces\n"
+    "                        w_diff, support (how many --grids make the part) and input faces\n"
     "  --min-part-size F     merge parts under this fraction of the faces (default " << D::min_part_size << ")\n"
     "  --no-refine           skip the graph-cut boundary refinement\n"
     "  --band B              refinement band half-width, times sqrt(part area) (default " << D::refinement_band << ")\n"
