@@ -70,7 +70,7 @@ void voxelize(benchmark::State& state, std::string name, CGAL_ext::Voxelizer met
   const int resolution = static_cast<int>(state.range(0));
   std::size_t inside = 0;
   for(auto _ : state) {
-    const auto g = CGAL_ext::voxelize(m, P::voxelizer(method) | P::voxel_resolution(resolution));
+    const auto g = CGAL_ext::voxelize(m, P::experimental::voxelizer(method) | P::voxel_resolution(resolution));
     inside = g.number_of_inside_voxels();
     benchmark::DoNotOptimize(inside);
   }

@@ -151,21 +151,21 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
     CGAL_ext::poisson_segmentation(
         in.mesh, label_map,
         P::voxel_resolution(o.resolution) |
-            P::principal_frame(!o.mesh_axes && CGAL_ext::defaults::principal_frame_for(strategy)) |
-            P::interpolated_signature(!o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(strategy)) |
+            P::experimental::principal_frame(!o.mesh_axes && CGAL_ext::defaults::principal_frame_for(strategy)) |
+            P::experimental::interpolated_signature(!o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(strategy)) |
             P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                         : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
             P::decomposition_strategy(strategy) |
             P::exit_threshold(o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(strategy)) |
-            P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
-            P::max_part_fraction(o.max_part_fraction) | P::refinement_edge_length_weighting(o.edge_length_weighting) |
-            P::core_face_selection(core) |
-            P::stump_boundary_ratio(o.stump_ratio) |
+            P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
+            P::experimental::max_part_fraction(o.max_part_fraction) | P::experimental::refinement_edge_length_weighting(o.edge_length_weighting) |
+            P::experimental::core_face_selection(core) |
+            P::experimental::stump_boundary_ratio(o.stump_ratio) |
             P::max_depth(o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(strategy)) |
-            P::part_exit_threshold(o.part_exit_threshold) | P::core_region_slack(o.core_region_slack) |
-            P::cut_window(o.cut_window) | P::concave_cut_share(o.concave_share) |
+            P::experimental::part_exit_threshold(o.part_exit_threshold) | P::experimental::core_region_slack(o.core_region_slack) |
+            P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
             P::consensus_grids(o.grids > 0 ? o.grids : CGAL_ext::defaults::consensus_grids_for(strategy)) |
-            P::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
+            P::experimental::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);
   } else if(method == "sdf" || method == "sdf-k") {

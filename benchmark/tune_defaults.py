@@ -1,62 +1,104 @@
 #!/usr/bin/env python3
-"""The measurement behind the package's defaults: psb_benchmark over the PSB development
-split for each setting, scored (1 - Rand index, mean over categories) separately on a tuning
-split (the first 3 meshes of each category) and a validation split (the other 7). Usage:
+"""The measurement behind the package's defaults: 5-fold cross-validation over the PSB
+development split, stratified by category (mesh i of a category, by id, is in fold i mod 5: two
+meshes of each category per fold). Usage:
 
-  benchmark/tune_defaults.py PSB_BENCHMARK PSB_ARCHIVE_DIR [SETTING ...]
+  benchmark/tune_defaults.py [--cache DIR] [--out DIR] [--jobs N] PSB_BENCHMARK PSB_DIR [GROUP ...]
 
-SETTING is a string of psb_benchmark options, e.g. "--exit-threshold 0.35"; with none, the
-sweep below is run. Prints a Markdown table; per-setting CSVs go to ./tune-*.csv."""
-import csv, os, re, subprocess, sys
+A GROUP is the candidate values of one parameter, psb_benchmark options separated by '|', the
+defaults written as the empty option: "| --exit-threshold 0.2 | --exit-threshold 0.3". With no
+GROUP the sweep below is run. Each setting is run once on all meshes (its per-mesh CSV is kept in
+--out and reused when present). A fold's score is the mean over categories of its meshes' 1 - RI.
+
+For every setting the table gives the full-split score, the mean over the 5 folds of its gain on
+that fold against the defaults (positive: better) and the spread of that gain over the folds (its
+standard deviation); a value is kept only where the mean gain exceeds the spread. For the group,
+the cross-validated score of choosing the best value on four folds and scoring it on the fifth
+is the honest estimate of what the choice is worth on meshes it was not chosen on."""
+import argparse, csv, os, re, statistics, subprocess, sys
 from collections import defaultdict
 
+FOLDS = 5
 SWEEP = [
-    "",
-    "--exit-threshold 0.25", "--exit-threshold 0.35", "--exit-threshold 0.4",
-    "--min-part-size 0.005", "--min-part-size 0.02",
-    "--band 0.15", "--band 0.45", "--band 0.6", "--no-refine", "--edge-length-weighting",
-    "--resolution 48", "--resolution 96",
-    "--core max-signature", "--last-high-peak",
+    "| --exit-threshold 0.2 | --exit-threshold 0.3 | --exit-threshold 0.35",
+    "| --part-exit-threshold 0.3 | --part-exit-threshold 0.5 | --part-exit-threshold 0.6",
+    "| --concave-share 0 | --concave-share 0.2 | --concave-share 0.4",
+    "| --cut-window 0 | --cut-window 0.05 | --cut-window 0.2",
+    "| --core-region-slack 0 | --core-region-slack 0.5",
+    "| --min-part-size 0.005 | --min-part-size 0.02",
+    "| --band 0.15 | --band 0.45",
+    "| --resolution 48 | --resolution 80",
+    "| --grids 1 | --grids 3 | --grids 7",
+    "| --depth 1 | --depth 3",
 ]
 
 
-def split_scores(path):
-    rows = list(csv.DictReader(open(path)))
-    order = defaultdict(list)
-    for r in rows:
-        order[r["category"]].append(int(r["model"]))
-    rank = {}
-    for cat, ids in order.items():
-        for i, m in enumerate(sorted(ids)):
-            rank[m] = i
-    result = {}
-    for name, keep in (("tune", lambda i: i < 3), ("validation", lambda i: i >= 3), ("all", lambda i: True)):
-        per_cat = defaultdict(list)
-        parts, secs = [], []
-        for r in rows:
-            if r["error"] or not keep(rank[int(r["model"])]):
-                continue
-            per_cat[r["category"]].append(float(r["rand_error"]))
-            parts.append(float(r["parts"]))
-            secs.append(float(r["seconds"]))
-        means = [sum(v) / len(v) for v in per_cat.values()]
-        result[name] = (sum(means) / len(means), sum(parts) / len(parts), sum(secs) / len(secs))
-    return result
+def run_setting(args, setting):
+    name = re.sub(r"[^A-Za-z0-9.]+", "_", setting.strip()) or "defaults"
+    out = os.path.join(args.out, f"cv-{name}.csv")
+    if not os.path.exists(out):
+        subprocess.run([args.tool, "--psb", args.psb, "--cache", args.cache, "--methods", "poisson", "--jobs",
+                        str(args.jobs), "--per-mesh", out] + setting.split(),
+                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    rows = [r for r in csv.DictReader(open(out)) if r["method"] == "poisson"]
+    return {int(r["model"]): (r["category"], float(r["rand_error"]) if not r["error"] else 1.0) for r in rows}
+
+
+def fold_of(results):
+    by_category = defaultdict(list)
+    for model, (category, _) in results.items():
+        by_category[category].append(model)
+    fold = {}
+    for models in by_category.values():
+        for i, m in enumerate(sorted(models)):
+            fold[m] = i % FOLDS
+    return fold
+
+
+def score(results, keep):
+    per_category = defaultdict(list)
+    for model, (category, error) in results.items():
+        if keep(model):
+            per_category[category].append(error)
+    return statistics.fmean(statistics.fmean(v) for v in per_category.values())
 
 
 def main():
-    tool, psb = sys.argv[1], sys.argv[2]
-    settings = sys.argv[3:] or SWEEP
-    print("| setting | tune 1-RI | validation 1-RI | all 1-RI | parts | mean s |")
-    print("|---|---:|---:|---:|---:|---:|")
-    for s in settings:
-        name = re.sub(r"[^A-Za-z0-9.]+", "_", s.strip()) or "defaults"
-        out = f"tune-{name}.csv"
-        subprocess.run([tool, "--psb", psb, "--methods", "poisson", "--jobs", "2", "--per-mesh", out] + s.split(),
-                       check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        r = split_scores(out)
-        print(f"| {s or '(defaults)'} | {r['tune'][0]:.3f} | {r['validation'][0]:.3f} | {r['all'][0]:.3f} | "
-              f"{r['all'][1]:.1f} | {r['all'][2]:.3f} |", flush=True)
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("tool")
+    p.add_argument("psb")
+    p.add_argument("groups", nargs="*")
+    p.add_argument("--cache", default="psb-data")
+    p.add_argument("--out", default=".")
+    p.add_argument("--jobs", type=int, default=2)
+    args = p.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    defaults = run_setting(args, "")
+    fold = fold_of(defaults)
+    fold_score = lambda r, k: score(r, lambda m: fold[m] == k)
+    base = [fold_score(defaults, k) for k in range(FOLDS)]
+    print(f"defaults: {score(defaults, lambda m: True):.4f} over the split; folds "
+          + " ".join(f"{s:.4f}" for s in base) + f" (spread {statistics.stdev(base):.4f})\n")
+    print("| setting | full split | mean gain over folds | spread of the gain | kept |")
+    print("|---|---:|---:|---:|---|")
+    for group in args.groups or SWEEP:
+        settings = [s.strip() for s in group.split("|")]
+        results = [run_setting(args, s) for s in settings]
+        for s, r in zip(settings, results):
+            if not s:
+                continue
+            gain = [base[k] - fold_score(r, k) for k in range(FOLDS)]
+            mean, spread = statistics.fmean(gain), statistics.stdev(gain)
+            print(f"| {s} | {score(r, lambda m: True):.4f} | {mean:+.4f} | {spread:.4f} | "
+                  f"{'yes' if mean > spread else 'no'} |", flush=True)
+        # Choosing the value on four folds, scored on the fifth.
+        held_out = []
+        for k in range(FOLDS):
+            train = [score(r, lambda m: fold[m] != k) for r in results]
+            best = min(range(len(results)), key=lambda i: (train[i], i))
+            held_out.append(fold_score(results[best], k))
+        print(f"| *choosing among* `{group.strip()}` | cross-validated | {statistics.fmean(held_out):.4f} | "
+              f"{statistics.stdev(held_out):.4f} | |", flush=True)
 
 
 if __name__ == "__main__":

@@ -33,7 +33,7 @@ int main(int argc, char** argv)
   const std::size_t parts = CGAL_ext::poisson_segmentation(
       mesh, part,
       P::decomposition_strategy(paper ? CGAL_ext::Decomposition_strategy::PAPER : CGAL_ext::Decomposition_strategy::ALL_BRANCHES) |
-          P::refine_boundaries(false) | P::min_part_size(0.0) | P::decomposition_log(&log));
+          P::refine_boundaries(false) | P::experimental::min_part_size(0.0) | P::decomposition_log(&log));
 
   std::cout << path << ": " << mesh.number_of_faces() << " faces, strategy " << (paper ? "paper" : "all-branches")
             << ", core face " << (log.empty() ? 0 : log.front().core_face) << "\n\n"

@@ -40,7 +40,7 @@ int main(int argc, char** argv)
             << "fill %" << std::setw(14) << "volume" << std::setw(12) << "ms" << '\n';
   for(const auto& m : methods) {
     const auto start = std::chrono::steady_clock::now();
-    grids.push_back(CGAL_ext::voxelize(mesh, P::voxelizer(m.second) | P::voxel_resolution(resolution)));
+    grids.push_back(CGAL_ext::voxelize(mesh, P::experimental::voxelizer(m.second) | P::voxel_resolution(resolution)));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     const auto& g = grids.back();
     std::cout << std::left << std::setw(26) << m.first << std::right << std::setw(12) << g.number_of_inside_voxels()

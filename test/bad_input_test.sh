@@ -188,8 +188,37 @@ if [ -n "$data" ] && [ -f "$data/npm-meshes/teapot.off" ]; then
   expect "teapot: labels per face" lines "$work/teapot.seg" 992
   expect "teapot: parts" test "$(json parts)" -ge 2
 fi
+# Hostile files (test/make_hostile_files.py), each under a time cap and a cap on the address
+# space (but under ASan, which reserves terabytes of it): a reader that allocates without bound,
+# or a message that is not the true reason, fails here. The tool alone maps about 200 MB.
+capped() { # $(capped MEGABYTES) before a command: the prefix that caps its address space
+  [ -n "${ASAN_OPTIONS:-}" ] || echo "prlimit --as=$(($1 << 20)) --"
+}
+if python3 "$(dirname "$0")/make_hostile_files.py" "$work/hostile" 2e8; then
+  h=$work/hostile
+  for limit in 0.5 1 4; do
+    run "3 MB gzip bomb, --memory-limit $limit" 1 "more than the memory limit|decompression bomb" \
+        $(capped 900) "$tool" --memory-limit "$limit" $out "$h/bomb.off.gz"
+  done
+  run "gzip bomb declaring 100 bytes" 1 "decompression bomb" $(capped 900) "$tool" $out "$h/bomb_lying.off.gz"
+  $(capped 900) "$tool" --memory-limit 1 --output-dir "$work/bomb_out" "$h/bomb.off.gz" >/dev/null 2>&1
+  expect "gzip bomb in batch mode: exit 1" test $? -eq 1
+  expect "gzip bomb in batch mode: reported as an error" grep -q '"status": "error"' "$work/bomb_out/summary.jsonl"
+  # 200 MB read in one buffer of its size, not three.
+  run "200 MB of spaces and a tetrahedron" 0 "" $(capped 700) "$tool" --grids 1 "$h/spaces.off"
+  run "200 MB, --memory-limit 0.1" 1 "more than the memory limit" "$tool" --memory-limit 0.1 "$h/spaces.off"
+  # Coordinates far from 1 are computed with at the shape's size: a tetrahedron is one part.
+  for scale in 1e-300 1e-200 1e100 1e160 1e200 1e300; do
+    run "tetrahedron scaled by $scale" 0 "" "$tool" --seg "$work/t.seg" "$h/tetra_$scale.off"
+    expect "tetrahedron scaled by $scale: one part" test "$(sort -u "$work/t.seg" | wc -l)" -eq 1
+  done
+  rm -rf "$h"
+else
+  failed=$((failed + 1)); echo "FAIL: make_hostile_files.py"
+fi
+
 # The fuzzer's seed corpus and the inputs it found crashing (fixed since): exit 0 or 1, never a
-# signal, a hang or a sanitizer abort.
+# signal, a hang or a sanitizer abort, within 1 GB of address space.
 if [ -n "$fuzz" ]; then
   for f in "$fuzz"/corpus/* "$fuzz"/regressions/*; do
     [ -f "$f" ] || continue
@@ -203,7 +232,7 @@ if [ -n "$fuzz" ]; then
       input="$work/regression.$ext"
       cp "$f" "$input" ;;
     esac
-    timeout 60 "$tool" --resolution 16 "$input" >/dev/null 2>"$work/err"
+    timeout 60 $(capped 1024) "$tool" --resolution 16 "$input" >/dev/null 2>"$work/err"
     status=$?
     if [ "$status" -le 1 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: fuzz input $f: exit $status"; head -3 "$work/err"; fi
   done

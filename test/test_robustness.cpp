@@ -70,7 +70,7 @@ CGAL_ext::Poisson_signature_statistics signature_statistics(const Mesh& m, bool 
   Mesh copy = m;
   auto w = copy.add_property_map<Mesh::Face_index, double>("f:w", 0).first;
   CGAL_ext::Poisson_signature_statistics s;
-  CGAL_ext::poisson_shape_signature(copy, w, P::statistics(&s) | P::principal_frame(principal_frame));
+  CGAL_ext::poisson_shape_signature(copy, w, P::statistics(&s) | P::experimental::principal_frame(principal_frame));
   return s;
 }
 
@@ -154,13 +154,26 @@ TEST(Robustness, HugeAndTinyCoordinatesGiveTheSameParts)
   const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(5)));
   std::size_t parts = 0;
   const auto reference = segment(m, CGAL::parameters::default_values(), &parts);
-  for(const double scale : {1e-6, 1e6}) {
+  // The geometry is computed with at the shape's own size (a power of two), so that squares of
+  // 1e-200 or 1e200 neither underflow nor overflow: the very labels at every scale, and the
+  // signature scaled by s^2 (as long as that is a double).
+  Mesh with_signature = m;
+  auto reference_signature = with_signature.add_property_map<Mesh::Face_index, double>("f:w", 0).first;
+  CGAL_ext::poisson_segmentation(with_signature, with_signature.add_property_map<Mesh::Face_index, std::size_t>("f:l", 0).first,
+                                 P::signature_map(reference_signature) | P::consensus_grids(1));
+  for(const double scale : {1e-200, 1e-100, 1e-6, 3.7, 1e6, 1e100, 1e200}) {
     Mesh scaled = m;
     CGAL::Polygon_mesh_processing::transform(Kernel::Aff_transformation_3(CGAL::SCALING, scale), scaled);
     std::size_t k = 0;
     const auto labels = segment(scaled, CGAL::parameters::default_values(), &k);
     EXPECT_EQ(k, parts) << scale;
-    EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.01) << scale;
+    EXPECT_EQ(labels, reference) << scale;
+    auto signature = scaled.add_property_map<Mesh::Face_index, double>("f:w", 0).first;
+    CGAL_ext::poisson_segmentation(scaled, scaled.add_property_map<Mesh::Face_index, std::size_t>("f:l", 0).first,
+                                   P::signature_map(signature) | P::consensus_grids(1));
+    if(std::abs(std::log10(scale)) < 100)
+      for(auto f : m.faces())
+        EXPECT_NEAR(signature[f] / (scale * scale), reference_signature[f], 1e-9 * reference_signature[f]) << scale;
   }
   // Far from the origin: 1e6 away, the shape (about 3 units) keeps 10 digits of precision.
   Mesh far = m;
@@ -169,6 +182,32 @@ TEST(Robustness, HugeAndTinyCoordinatesGiveTheSameParts)
   const auto labels = segment(far, CGAL::parameters::default_values(), &k);
   EXPECT_EQ(k, parts);
   EXPECT_LT(CGAL_ext::rand_index_error(labels, reference), 0.01);
+}
+
+// A body with no limb is one part, however few or many its faces: no cut of a convex surface
+// lies on a concave crease (on a tetrahedron, denoising folds the faces through each other: such
+// faces keep the mesh's own folds).
+TEST(Robustness, ConvexBodiesAreOnePart)
+{
+  std::vector<std::pair<std::string, tools::Triangle_soup>> bodies;
+  tools::Triangle_soup tetrahedron;
+  tetrahedron.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}};
+  tetrahedron.triangles = {{{0, 2, 1}}, {{0, 1, 3}}, {{0, 3, 2}}, {{1, 2, 3}}};
+  bodies.emplace_back("tetrahedron", tetrahedron);
+  bodies.emplace_back("box", tools::make_box({{0, 0, 0}}, {{1, 2, 3}}));
+  for(int subdivisions : {0, 1, 3, 5})
+    bodies.emplace_back("icosphere " + std::to_string(subdivisions), tools::make_icosphere({{0, 0, 0}}, 1, subdivisions));
+  for(const auto& [name, soup] : bodies) {
+    std::size_t parts = 0;
+    segment(to_mesh(soup), CGAL::parameters::default_values(), &parts);
+    EXPECT_EQ(parts, 1u) << name;
+    // The same body at an extreme scale, and on one grid.
+    tools::Triangle_soup tiny = soup;
+    for(auto& p : tiny.points)
+      for(double& x : p) x *= 1e-200;
+    segment(to_mesh(tiny), P::consensus_grids(1), &parts);
+    EXPECT_EQ(parts, 1u) << name << " scaled by 1e-200";
+  }
 }
 
 TEST(Robustness, NoVolumeAndNonFinitePointsAreRefused)
@@ -205,7 +244,7 @@ TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
   // 2048^3 voxels (8.6e9, about 120 GB): refused from the box alone, before the grid exists
   // (the refusal after voxelizing would name the inside voxels instead of the grid).
   try {
-    segment(m, P::voxel_resolution(2048) | P::maximum_voxels(1e12) | P::memory_limit(64e9));
+    segment(m, P::voxel_resolution(2048) | P::experimental::maximum_voxels(1e12) | P::memory_limit(64e9));
     ADD_FAILURE() << "no refusal";
   } catch(const CGAL_ext::Invalid_input_error& e) {
     EXPECT_NE(std::string(e.what()).find("a grid of 2048x2048x2048 voxels would need about"), std::string::npos)

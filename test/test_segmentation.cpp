@@ -131,14 +131,12 @@ TEST(Segmentation, PartsOfPartsRefineTheFirstLevel)
   std::size_t flat_parts = 0, deep_parts = 0;
   std::vector<CGAL_ext::Segmented_part> flat_tree, tree;
   CGAL_ext::Poisson_segmentation_statistics stats;
-  // On one grid: the consensus of several may keep another grid at another depth.
-  const auto flat =
-      segment(m, P::consensus_grids(1) | P::max_depth(1) | P::segmentation_hierarchy(&flat_tree), &flat_parts);
-  const auto deep = segment(m, P::consensus_grids(1) | P::max_depth(2) | P::segmentation_hierarchy(&tree) |
-                                   P::segmentation_statistics(&stats),
+  // At the defaults: the five grids vote at one depth whatever the depth asked for.
+  const auto flat = segment(m, P::max_depth(1) | P::segmentation_hierarchy(&flat_tree), &flat_parts);
+  const auto deep = segment(m, P::max_depth(2) | P::segmentation_hierarchy(&tree) | P::segmentation_statistics(&stats),
                             &deep_parts);
   // The default is two levels, and the elephant's parts have parts (its head and trunk).
-  EXPECT_EQ(deep, segment(m, P::consensus_grids(1)));
+  EXPECT_EQ(deep, segment(m));
   EXPECT_GT(deep_parts, flat_parts);
   EXPECT_EQ(stats.levels, 2);
   ASSERT_EQ(flat_tree.size(), flat_parts);
@@ -178,6 +176,47 @@ TEST(Segmentation, PartsOfPartsRefineTheFirstLevel)
   for(const auto& part : paper_tree) EXPECT_EQ(part.level, 1);
 }
 
+// Every depth refines the one above it, on one grid and on the consensus's five, and a deeper
+// hierarchy cut at a depth gives that depth's labels: the grids vote at one depth (2) whatever
+// the depth asked for, so that every depth keeps the same grid.
+TEST(Segmentation, EveryDepthRefinesTheDepthAbove)
+{
+  std::size_t meshes = 0;
+  for(const char* name : {"elephant.off", "dino.off", "camel.off", "bull.off", "cactus.off"}) {
+    Mesh m;
+    if(!test_support::read_sample_mesh(name, m)) continue;
+    ++meshes;
+    for(int grids : {1, 5}) {
+      std::vector<std::vector<std::size_t>> labels;
+      std::vector<CGAL_ext::Segmented_part> tree;
+      for(int depth = 1; depth <= 3; ++depth)
+        labels.push_back(segment(m, P::consensus_grids(grids) | P::max_depth(depth) | P::segmentation_hierarchy(&tree)));
+      for(std::size_t d = 1; d < labels.size(); ++d) {
+        // Each part of depth d + 1 within one part of depth d: the map from fine to coarse labels
+        // is a function.
+        std::map<std::size_t, std::size_t> coarse_of;
+        for(std::size_t f = 0; f < labels[d].size(); ++f)
+          ASSERT_EQ(coarse_of.emplace(labels[d][f], labels[d - 1][f]).first->second, labels[d - 1][f])
+              << name << ", " << grids << " grids, depth " << d + 1 << ", face " << f;
+      }
+      // The depth-3 tree cut at depth 1 and 2 groups the faces as those depths' labels do (a
+      // one-to-one map between the two numberings).
+      for(int depth = 1; depth <= 2; ++depth) {
+        std::map<long, std::size_t> shallow_of;
+        std::map<std::size_t, long> cut_of;
+        for(std::size_t f = 0; f < labels[2].size(); ++f) {
+          long l = static_cast<long>(labels[2][f]);
+          while(tree[l].level > depth) l = tree[l].parent;
+          const std::size_t shallow = labels[depth - 1][f];
+          ASSERT_EQ(shallow_of.emplace(l, shallow).first->second, shallow) << name << ", depth " << depth << ", face " << f;
+          ASSERT_EQ(cut_of.emplace(shallow, l).first->second, l) << name << ", depth " << depth << ", face " << f;
+        }
+      }
+    }
+  }
+  if(meshes == 0) GTEST_SKIP() << "no sample meshes (install libcgal-demo, or set MESH_DIR)";
+}
+
 TEST(Segmentation, TheCoreRegionIsNeverCut)
 {
   // Distances are measured from the core region, which stays in the main part: a region of every
@@ -185,9 +224,9 @@ TEST(Segmentation, TheCoreRegionIsNeverCut)
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   const Mesh m = to_mesh(soup);
   std::size_t all_core = 0, small_core = 0;
-  segment(m, P::core_region_slack(10.0) | P::max_depth(1), &all_core);
+  segment(m, P::experimental::core_region_slack(10.0) | P::max_depth(1), &all_core);
   EXPECT_EQ(all_core, 1u);
-  const auto labels = segment(m, P::core_region_slack(0.05) | P::max_depth(1), &small_core);
+  const auto labels = segment(m, P::experimental::core_region_slack(0.05) | P::max_depth(1), &small_core);
   EXPECT_GE(small_core, 5u);
   EXPECT_LT(CGAL_ext::rand_index_error(labels, known_labels(soup)), 0.1);
 }
@@ -204,9 +243,9 @@ TEST(Segmentation, HierarchyParametersOutOfRangeAreRefused)
     }
   };
   refused(P::max_depth(0), "max_depth");
-  refused(P::part_exit_threshold(1.5), "part_exit_threshold");
-  refused(P::part_exit_threshold(std::nan("")), "part_exit_threshold");
-  refused(P::core_region_slack(-0.1), "core_region_slack");
+  refused(P::experimental::part_exit_threshold(1.5), "part_exit_threshold");
+  refused(P::experimental::part_exit_threshold(std::nan("")), "part_exit_threshold");
+  refused(P::experimental::core_region_slack(-0.1), "core_region_slack");
 }
 
 TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
@@ -216,7 +255,7 @@ TEST(Segmentation, PaperStrategyStopsAtTheFirstFailedTest)
   std::vector<CGAL_ext::Decomposition_step> log;
   std::size_t parts = 0;
   segment(m, P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER) | P::decomposition_log(&log) |
-                 P::min_part_size(0.0) | P::refine_boundaries(false),
+                 P::experimental::min_part_size(0.0) | P::refine_boundaries(false),
           &parts);
   ASSERT_FALSE(log.empty());
   for(std::size_t i = 0; i + 1 < log.size(); ++i) {
@@ -245,7 +284,7 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
   const Mesh m = transformed(to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 4)),
                              Kernel::Aff_transformation_3(1, 0, 0, 0, 1, 0, 0, 0, 3));
   std::size_t without_test = 0, with_test = 0;
-  segment(m, P::concave_cut_share(0.0), &without_test);
+  segment(m, P::experimental::concave_cut_share(0.0), &without_test);
   EXPECT_GT(without_test, 1u);
   std::vector<CGAL_ext::Decomposition_step> log;
   segment(m, P::decomposition_log(&log), &with_test);
@@ -456,7 +495,7 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     });
   EXPECT_GT(edges, 2 * n);
   // Without it (and with the paper's strategy), the mesh's own centroids.
-  for(const auto& raw : {CGAL_ext::internal::build_dual_graph(m, geometry, P::denoised_geodesics(false)),
+  for(const auto& raw : {CGAL_ext::internal::build_dual_graph(m, geometry, P::experimental::denoised_geodesics(false)),
                          CGAL_ext::internal::build_dual_graph(m, geometry,
                                                               P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER))})
     for(std::size_t f = 0; f < n; f += 7)
@@ -587,7 +626,7 @@ TEST(Segmentation, DenoisedGeodesicsHardlyMoveUnderVertexNoise)
   }
   auto distances = [](const Mesh& mesh, bool denoised) {
     const auto geometry = CGAL_ext::internal::read_mesh_geometry(mesh, CGAL::parameters::default_values());
-    const auto d = CGAL_ext::internal::build_dual_graph(mesh, geometry, P::denoised_geodesics(denoised));
+    const auto d = CGAL_ext::internal::build_dual_graph(mesh, geometry, P::experimental::denoised_geodesics(denoised));
     CGAL_ext::internal::Geodesic_search search(d);
     search.run({0}, std::vector<char>(d.number_of_faces(), 1));
     std::vector<double> lengths = search.distances(); // in units of each mesh's own diagonal
@@ -631,8 +670,8 @@ TEST(Segmentation, TheRefinementCostIsTheLesserOfTheMeshsAndTheDenoisedSurfaces)
   EXPECT_TRUE(read_segmentation_settings(CGAL::parameters::default_values()).refinement.denoised_creases);
   EXPECT_TRUE(read_segmentation_settings(CGAL::parameters::default_values()).decomposition.refinement.denoised_creases);
   EXPECT_FALSE(read_segmentation_settings(paper).refinement.denoised_creases);
-  EXPECT_TRUE(read_segmentation_settings(paper | P::refinement_denoised_creases(true)).refinement.denoised_creases);
-  EXPECT_FALSE(read_segmentation_settings(P::refinement_denoised_creases(false)).refinement.denoised_creases);
+  EXPECT_TRUE(read_segmentation_settings(paper | P::experimental::refinement_denoised_creases(true)).refinement.denoised_creases);
+  EXPECT_FALSE(read_segmentation_settings(P::experimental::refinement_denoised_creases(false)).refinement.denoised_creases);
 }
 
 TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)
@@ -643,7 +682,7 @@ TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)
   auto statistics = [](const Mesh& mesh, bool frame) {
     CGAL_ext::Poisson_signature_statistics s;
     std::vector<double> w(mesh.number_of_faces());
-    CGAL_ext::poisson_shape_signature(mesh, CGAL::make_property_map(w), P::principal_frame(frame) | P::statistics(&s));
+    CGAL_ext::poisson_shape_signature(mesh, CGAL::make_property_map(w), P::experimental::principal_frame(frame) | P::statistics(&s));
     return s;
   };
   const auto a = statistics(m, true), b = statistics(turned, true);
@@ -811,7 +850,7 @@ TEST(Segmentation, ComponentsAreSegmentedApartWithDisjointLabels)
   // then refuses them. The test is of the components' bookkeeping, so it is made without it, at
   // exit thresholds for w_diff alone (the lower defaults rely on the crease test): 0.36 is above
   // the 1/3 of a capsule body's rounded end, which the default core region offers as a branch.
-  const auto no_crease_test = P::concave_cut_share(0.0) | P::exit_threshold(0.36) | P::part_exit_threshold(0.6);
+  const auto no_crease_test = P::experimental::concave_cut_share(0.0) | P::exit_threshold(0.36) | P::experimental::part_exit_threshold(0.6);
   const std::size_t alone_big = [&] { std::size_t k = 0; segment(to_mesh(big), no_crease_test, &k); return k; }();
   const std::size_t alone_small = [&] { std::size_t k = 0; segment(to_mesh(small), no_crease_test, &k); return k; }();
   // The small shape, shrunk and moved away, after the big one in the same soup.
@@ -896,15 +935,15 @@ TEST(Segmentation, BadParametersThrow)
 {
   const Mesh m = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 2));
   EXPECT_THROW(segment(m, P::exit_threshold(1.5)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::min_part_size(-0.1)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::refinement_band(0.0)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::max_part_fraction(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::min_part_size(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::refinement_band(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::max_part_fraction(0.0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::consensus_grids(0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(segment(m, P::consensus_grids(16)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::cut_window(-0.1)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::cut_window(0.95)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::concave_cut_share(-0.1)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(segment(m, P::concave_cut_share(1.5)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::cut_window(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::cut_window(0.95)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::concave_cut_share(-0.1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(segment(m, P::experimental::concave_cut_share(1.5)), CGAL_ext::Invalid_input_error);
   // A ball has no limbs: one part.
   std::size_t parts = 0;
   segment(m, &parts);

@@ -107,9 +107,9 @@ TEST(Signature, ThickPartsAboveThinParts)
 TEST(Signature, WiderRingNeverLowers)
 {
   const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
-  std::vector<double> previous = signature(m, P::signature_ring(0));
+  std::vector<double> previous = signature(m, P::experimental::signature_ring(0));
   for(int k = 1; k <= 3; ++k) {
-    const auto w = signature(m, P::signature_ring(k));
+    const auto w = signature(m, P::experimental::signature_ring(k));
     for(std::size_t f = 0; f < w.size(); ++f) ASSERT_GE(w[f], previous[f]);
     previous = w;
   }
@@ -141,10 +141,10 @@ TEST(Signature, GenericOverMeshTypesAndParameters)
 
   // All solvers and the exact voxelizers give the same signature to solver accuracy.
   for(auto solver : {CGAL_ext::Poisson_solver::CHOLESKY, CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT}) {
-    const auto ws = signature(m, P::voxel_resolution(48) | P::poisson_solver(solver));
+    const auto ws = signature(m, P::voxel_resolution(48) | P::experimental::poisson_solver(solver));
     EXPECT_GT(correlation(w, ws), 0.999999);
   }
-  const auto wo = signature(m, P::voxel_resolution(48) | P::voxelizer(CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH));
+  const auto wo = signature(m, P::voxel_resolution(48) | P::experimental::voxelizer(CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH));
   for(std::size_t i = 0; i < w.size(); ++i) EXPECT_DOUBLE_EQ(w[i], wo[i]);
 }
 
@@ -171,7 +171,7 @@ TEST(Signature, InterpolatedSignatureMovesContinuouslyWithThePoint)
   const Mesh shape = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
   auto faces = [&](bool interpolated) {
     std::vector<double> w(shape.number_of_faces());
-    CGAL_ext::poisson_shape_signature(shape, CGAL::make_property_map(w), P::interpolated_signature(interpolated));
+    CGAL_ext::poisson_shape_signature(shape, CGAL::make_property_map(w), P::experimental::interpolated_signature(interpolated));
     return w;
   };
   EXPECT_GT(correlation(faces(true), faces(false)), 0.95);
@@ -194,8 +194,8 @@ TEST(Signature, SurfaceBoundaryMovesLessUnderVertexNoise)
     noisy.point(v) = shape.point(v) + gauss(random) * n;
   }
   auto change = [&](bool on_surface) {
-    const auto a = signature(shape, P::surface_boundary(on_surface));
-    const auto b = signature(noisy, P::surface_boundary(on_surface));
+    const auto a = signature(shape, P::experimental::surface_boundary(on_surface));
+    const auto b = signature(noisy, P::experimental::surface_boundary(on_surface));
     double moved = 0, total = 0;
     for(std::size_t f = 0; f < a.size(); ++f) {
       moved += std::abs(a[f] - b[f]);
@@ -242,8 +242,8 @@ TEST(Signature, FixedSizeBlockInterpolatesAsTheGenericOne)
 TEST(Signature, BadParametersThrow)
 {
   const Mesh m = to_mesh(tools::make_box({{0, 0, 0}}, {{1, 1, 1}}));
-  EXPECT_THROW(signature(m, P::signature_ring(-1)), CGAL_ext::Invalid_input_error);
-  EXPECT_THROW(signature(m, P::solver_tolerance(0.0)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(signature(m, P::experimental::signature_ring(-1)), CGAL_ext::Invalid_input_error);
+  EXPECT_THROW(signature(m, P::experimental::solver_tolerance(0.0)), CGAL_ext::Invalid_input_error);
   EXPECT_THROW(signature(m, P::voxel_resolution(3)), CGAL_ext::Invalid_input_error);
   // A flat square has no volume: no inside voxel.
   tools::Triangle_soup flat;

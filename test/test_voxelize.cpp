@@ -17,7 +17,7 @@ namespace {
 
 CGAL_ext::Voxel_grid voxelize(const Mesh& m, Voxelizer v, int resolution)
 {
-  return CGAL_ext::voxelize(m, P::voxelizer(v) | P::voxel_resolution(resolution));
+  return CGAL_ext::voxelize(m, P::experimental::voxelizer(v) | P::voxel_resolution(resolution));
 }
 
 std::size_t mismatches(const CGAL_ext::Voxel_grid& a, const CGAL_ext::Voxel_grid& b)
@@ -183,7 +183,7 @@ TEST(Voxelize, PolyhedronAndCustomPointMapAgreeWithSurfaceMesh)
   CGAL::Polyhedron_3<Kernel> poly;
   CGAL::copy_face_graph(m, poly);
   for(Voxelizer v : {Voxelizer::AABB_RAY_PARITY, Voxelizer::SIDE_OF_TRIANGLE_MESH}) {
-    const auto g = CGAL_ext::voxelize(poly, P::voxelizer(v) | P::voxel_resolution(48));
+    const auto g = CGAL_ext::voxelize(poly, P::experimental::voxelizer(v) | P::voxel_resolution(48));
     EXPECT_EQ(mismatches(reference, g), 0u);
   }
 

@@ -29,6 +29,10 @@ expect() { # expect NAME CONDITION...
 
 check "help" 0 "$tool" --help
 expect "help text" grep -q -- "--voxelizer" "$work/out"
+# The manual's option list is the help text itself.
+manual="$(dirname "$0")/../doc/tool.md"
+awk '/^## poisson_segment/ { on = 1; next } on && /^```/ { if (inside) exit; inside = 1; next } inside' "$manual" >"$work/manual_help"
+expect "doc/tool.md lists the options as --help does" cmp -s "$work/out" "$work/manual_help"
 check "unknown option" 2 "$tool" --frobnicate
 expect "unknown option message" grep -q "unknown option" "$work/err"
 check "bad resolution" 2 "$tool" --resolution abc

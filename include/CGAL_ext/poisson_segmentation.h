@@ -52,6 +52,9 @@ namespace CGAL_ext {
 ///
 /// \returns the number of parts K; `labels` holds 0..K-1.
 ///
+/// Those marked (experimental) are in `CGAL_ext::parameters::experimental`: research switches,
+/// each default the method's measured choice (`doc/library.md`).
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{segmentation_method}
 ///     \cgalParamDescription{the paper's recursive decomposition, or Gorelick et al.'s baseline}
@@ -74,47 +77,47 @@ namespace CGAL_ext {
 ///     \cgalParamDefault{2 with `ALL_BRANCHES`, 1 with `PAPER`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{part_exit_threshold}
-///     \cgalParamDescription{the exit threshold at levels 2 and deeper}
+///     \cgalParamDescription{(experimental) the exit threshold at levels 2 and deeper}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.4}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{core_face_selection}
-///     \cgalParamDescription{where the decomposition starts: the face of maximum signature (Eq. 10) or the face nearest the deepest voxel}
+///     \cgalParamDescription{(experimental) where the decomposition starts: the face of maximum signature (Eq. 10) or the face nearest the deepest voxel}
 ///     \cgalParamType{`CGAL_ext::Core_face_selection`}
 ///     \cgalParamDefault{`NEAREST_TO_DEEPEST_VOXEL` with `ALL_BRANCHES`, the paper's `MAX_SIGNATURE` with `PAPER`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{core_region_slack}
-///     \cgalParamDescription{with `NEAREST_TO_DEEPEST_VOXEL`: geodesic distances are measured from every face whose centroid is within 1 + this of the core face's distance to the deepest voxel (0: from the core face alone)}
+///     \cgalParamDescription{(experimental) with `NEAREST_TO_DEEPEST_VOXEL`: geodesic distances are measured from every face whose centroid is within 1 + this of the core face's distance to the deepest voxel (0: from the core face alone)}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.25}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{peak_face_rule}
-///     \cgalParamDescription{the paper's N1-th face from the core, or the last face above Otsu's threshold}
+///     \cgalParamDescription{(experimental) the paper's N1-th face from the core, or the last face above Otsu's threshold}
 ///     \cgalParamType{`CGAL_ext::Peak_face_rule`}
 ///     \cgalParamDefault{`Peak_face_rule::COUNT`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{cut_window}
-///     \cgalParamDescription{with `ALL_BRANCHES`: a branch's cut is the shortest geodesic contour around its far face among the radii within this fraction of the peak face's (the narrowest place nearby, before the refinement moves it onto the creases); 0 keeps the peak face's contour (the paper)}
+///     \cgalParamDescription{(experimental) with `ALL_BRANCHES`: a branch's cut is the shortest geodesic contour around its far face among the radii within this fraction of the peak face's (the narrowest place nearby, before the refinement moves it onto the creases); 0 keeps the peak face's contour (the paper)}
 ///     \cgalParamType{double, in [0, 0.9]}
 ///     \cgalParamDefault{0.1}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{concave_cut_share}
-///     \cgalParamDescription{with `ALL_BRANCHES`: a cut is kept only when, once the graph cut has refined it against the main part, at least this share of its boundary (by length) lies on concave creases: edges folded inwards by more than 5 degrees on the mesh denoised by six pairs of Taubin's steps along the normals (the minima rule); a refused branch stays in the main part and the search goes on to the next far face; 0 turns the test off (the paper)}
+///     \cgalParamDescription{(experimental) with `ALL_BRANCHES`: a cut is kept only when, once the graph cut has refined it against the main part, at least this share of its boundary (by length) lies on concave creases: edges folded inwards by more than 5 degrees on the mesh denoised by six pairs of Taubin's steps along the normals (the minima rule); a refused branch stays in the main part and the search goes on to the next far face; 0 turns the test off (the paper)}
 ///     \cgalParamType{double, in [0, 1]}
 ///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{stump_boundary_ratio}
-///     \cgalParamDescription{with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
+///     \cgalParamDescription{(experimental) with `ALL_BRANCHES`: a branch whose far face lies next to an earlier part, and whose boundary with that part is at least this fraction of its boundary with the main part, extends that part instead of making a new one (a stump left by a cut that fell short); a huge value turns this off}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.25}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{min_part_size}
-///     \cgalParamDescription{parts with fewer faces than this fraction of their component are merged back}
+///     \cgalParamDescription{(experimental) parts with fewer faces than this fraction of their component are merged back}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.01}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{max_part_fraction}
-///     \cgalParamDescription{no part may take more than this fraction of its component}
+///     \cgalParamDescription{(experimental) no part may take more than this fraction of its component}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.5}
 ///   \cgalParamNEnd
@@ -124,32 +127,32 @@ namespace CGAL_ext {
 ///     \cgalParamDefault{true}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_band}
-///     \cgalParamDescription{half-width TH of the refinement band, times the square root of the part's area}
+///     \cgalParamDescription{(experimental) half-width TH of the refinement band, times the square root of the part's area}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.45}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_convex_weight}
-///     \cgalParamDescription{eta of Eq. 14 on convex edges (1 on concave ones)}
+///     \cgalParamDescription{(experimental) eta of Eq. 14 on convex edges (1 on concave ones)}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_edge_length_weighting}
-///     \cgalParamDescription{multiply capacities by the shared edge's relative length}
+///     \cgalParamDescription{(experimental) multiply capacities by the shared edge's relative length}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{refinement_denoised_creases}
-///     \cgalParamDescription{an edge's cost is the lesser of its cost on the mesh and on the surface denoised for the crease test, so that vertex noise does not steer the cut}
+///     \cgalParamDescription{(experimental) an edge's cost is the lesser of its cost on the mesh and on the surface denoised for the crease test, so that vertex noise does not steer the cut}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true (`PAPER`: false)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{denoised_geodesics}
-///     \cgalParamDescription{geodesic distances (the dual graph's edge lengths) are measured between the face centroids of the surface denoised for the crease test, so that vertex noise does not lengthen them; false: the mesh's own centroids}
+///     \cgalParamDescription{(experimental) geodesic distances (the dual graph's edge lengths) are measured between the face centroids of the surface denoised for the crease test, so that vertex noise does not lengthen them; false: the mesh's own centroids}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true (`PAPER`: false)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{gorelick_fraction}
-///     \cgalParamDescription{with `GORELICK`: the main part's threshold as a fraction of the maximum signature}
+///     \cgalParamDescription{(experimental) with `GORELICK`: the main part's threshold as a fraction of the maximum signature}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{0.6}
 ///   \cgalParamNEnd
@@ -220,7 +223,13 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   for(auto f : faces(tm)) put(labels, f, static_cast<Label>(label[static_cast<std::size_t>(get(fim, f))]));
-  internal::store_face_values(get_parameter(np, internal_np::signature_map), tm, fim, r.face_signature);
+  internal::store_face_values(get_parameter(np, internal_np::signature_map), tm, fim, r.mesh_unit_signature());
+  if(log)
+    for(Decomposition_step& step : *log) {
+      step.threshold *= r.to_mesh_units();
+      step.w1 *= r.to_mesh_units();
+      step.w2 *= r.to_mesh_units();
+    }
   internal::store_if_requested(get_parameter(np, internal_np::statistics), r.statistics);
   internal::store_if_requested(get_parameter(np, internal_np::segmentation_statistics), stats);
   return stats.parts;

@@ -28,6 +28,9 @@ namespace CGAL_ext {
 /// \tparam TriangleMesh a model of `FaceListGraph` (`CGAL::Surface_mesh`, `CGAL::Polyhedron_3`)
 /// \tparam FaceSignatureMap a writable property map from faces to `double`
 ///
+/// Those marked (experimental) are in `CGAL_ext::parameters::experimental`: research switches,
+/// each default the method's measured choice (`doc/library.md`).
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{voxel_resolution}
 ///     \cgalParamDescription{voxels along the longest side of the bounding box (2 of margin on each end)}
@@ -35,42 +38,42 @@ namespace CGAL_ext {
 ///     \cgalParamDefault{64}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{voxelizer}
-///     \cgalParamDescription{the inside test: ray parity through an AABB tree, the paper's Z-buffer, or `Side_of_triangle_mesh`}
+///     \cgalParamDescription{(experimental) the inside test: ray parity through an AABB tree, the paper's Z-buffer, or `Side_of_triangle_mesh`}
 ///     \cgalParamType{`CGAL_ext::Voxelizer`}
 ///     \cgalParamDefault{`Voxelizer::AABB_RAY_PARITY`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{poisson_solver}
-///     \cgalParamDescription{multigrid-preconditioned CG, plain CG, or the paper's sparse Cholesky}
+///     \cgalParamDescription{(experimental) multigrid-preconditioned CG, plain CG, or the paper's sparse Cholesky}
 ///     \cgalParamType{`CGAL_ext::Poisson_solver`}
 ///     \cgalParamDefault{`Poisson_solver::MULTIGRID`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{solver_tolerance}
-///     \cgalParamDescription{relative residual ||b - A u|| / ||b|| the iterative solvers reach}
+///     \cgalParamDescription{(experimental) relative residual ||b - A u|| / ||b|| the iterative solvers reach}
 ///     \cgalParamType{double in (0, 1)}
 ///     \cgalParamDefault{1e-6}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{signature_ring}
-///     \cgalParamDescription{k of the k-ring voxel maximum of Eq. 6}
+///     \cgalParamDescription{(experimental) k of the k-ring voxel maximum of Eq. 6}
 ///     \cgalParamType{int, at least 0}
 ///     \cgalParamDefault{2}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{principal_frame}
-///     \cgalParamDescription{lay the grid in the shape's principal frame (area-weighted principal axes of the surface about its centroid, signs by the third moment), so that a turned or moved mesh gets the same grid; `false`: along the mesh's own axes}
+///     \cgalParamDescription{(experimental) lay the grid in the shape's principal frame (area-weighted principal axes of the surface about its centroid, signs by the third moment), so that a turned or moved mesh gets the same grid; `false`: along the mesh's own axes}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true; false with `decomposition_strategy(PAPER)`, as the paper voxelizes the bounding box}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{interpolated_signature}
-///     \cgalParamDescription{a vertex's signature is the maximum of U interpolated trilinearly at (2k+2)^3 samples one voxel apart around it, reaching k + 1/2 voxels, so that it moves continuously with the vertex; `false`: the maximum over the (2k+1)^3 voxels around the vertex's voxel (Eq. 6), which jumps when a vertex crosses a voxel boundary}
+///     \cgalParamDescription{(experimental) a vertex's signature is the maximum of U interpolated trilinearly at (2k+2)^3 samples one voxel apart around it, reaching k + 1/2 voxels, so that it moves continuously with the vertex; `false`: the maximum over the (2k+1)^3 voxels around the vertex's voxel (Eq. 6), which jumps when a vertex crosses a voxel boundary}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{true; false with `decomposition_strategy(PAPER)`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{surface_boundary}
-///     \cgalParamDescription{`U = 0` on the surface, where it crosses the axis between an inside voxel's centre and an outside neighbour's (Gibou et al. 2002's symmetric discretization), rather than at the outside centres (the paper's): U is far nearer the exact solution and moves smoothly with the surface, so the signature moves 2-8x less under noise of a tenth of a voxel}
+///     \cgalParamDescription{(experimental) `U = 0` on the surface, where it crosses the axis between an inside voxel's centre and an outside neighbour's (Gibou et al. 2002's symmetric discretization), rather than at the outside centres (the paper's): U is far nearer the exact solution and moves smoothly with the surface, so the signature moves 2-8x less under noise of a tenth of a voxel}
 ///     \cgalParamType{bool}
 ///     \cgalParamDefault{false}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_voxels}
-///     \cgalParamDescription{grids with more voxels are refused up front}
+///     \cgalParamDescription{(experimental) grids with more voxels are refused up front}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1.2e9}
 ///   \cgalParamNEnd
@@ -128,7 +131,8 @@ void poisson_shape_signature(const TriangleMesh& tm, FaceSignatureMap signature,
   using CGAL::parameters::get_parameter;
   const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  for(auto f : faces(tm)) put(signature, f, r.face_signature[static_cast<std::size_t>(get(fim, f))]);
+  const double unit = r.to_mesh_units();
+  for(auto f : faces(tm)) put(signature, f, unit * r.face_signature[static_cast<std::size_t>(get(fim, f))]);
   internal::store_if_requested(get_parameter(np, internal_np::statistics), r.statistics);
 }
 

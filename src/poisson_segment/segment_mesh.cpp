@@ -25,15 +25,15 @@ namespace poisson_segment {
 Mesh_result segment_mesh(const Options& o)
 {
   const tools::Stopwatch clock;
-  tools::Input_mesh in = o.mesh.empty() ? tools::generated_input_mesh() : tools::read_input_mesh(o.mesh);
+  tools::Input_mesh in = o.mesh.empty() ? tools::generated_input_mesh() : tools::read_input_mesh(o.mesh, o.memory_limit);
   Mesh_result result;
   result.seconds_read = clock.seconds();
   using Face = tools::Mesh::Face_index;
   namespace P = CGAL_ext::parameters;
-  const auto signature_np = P::voxel_resolution(o.resolution) | P::voxelizer(o.voxelizer) | P::poisson_solver(o.solver) |
-                            P::solver_tolerance(o.tolerance) | P::signature_ring(o.ring) |
-                            P::principal_frame(principal_frame(o)) | P::interpolated_signature(interpolated_signature(o)) |
-                            P::surface_boundary(surface_boundary(o)) |
+  const auto signature_np = P::voxel_resolution(o.resolution) | P::experimental::voxelizer(o.voxelizer) | P::experimental::poisson_solver(o.solver) |
+                            P::experimental::solver_tolerance(o.tolerance) | P::experimental::signature_ring(o.ring) |
+                            P::experimental::principal_frame(principal_frame(o)) | P::experimental::interpolated_signature(interpolated_signature(o)) |
+                            P::experimental::surface_boundary(surface_boundary(o)) |
                             P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose) |
                             P::threads(o.threads < 0 ? CGAL_ext::defaults::threads : o.threads);
 
@@ -56,10 +56,10 @@ Mesh_result segment_mesh(const Options& o)
               P::segmentation_method(o.method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                             : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
               P::decomposition_strategy(o.strategy) | P::exit_threshold(exit_threshold(o)) |
-              P::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::refinement_band(o.band) |
-              P::max_depth(max_depth(o)) | P::part_exit_threshold(o.part_exit_threshold) |
-              P::core_region_slack(o.core_region_slack) | P::consensus_grids(consensus_grids(o)) |
-              P::cut_window(o.cut_window) | P::concave_cut_share(o.concave_share) |
+              P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
+              P::max_depth(max_depth(o)) | P::experimental::part_exit_threshold(o.part_exit_threshold) |
+              P::experimental::core_region_slack(o.core_region_slack) | P::consensus_grids(consensus_grids(o)) |
+              P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
               P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats) |
               P::signature_map(signature_map));
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];

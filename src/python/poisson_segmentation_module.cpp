@@ -76,18 +76,18 @@ auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_stati
   namespace D = CGAL_ext::defaults;
   const CGAL_ext::Decomposition_strategy s = strategy(p);
   return P::voxel_resolution(p.voxel_resolution) |
-         P::voxelizer(choice<CGAL_ext::Voxelizer>("voxelizer", p.voxelizer,
+         P::experimental::voxelizer(choice<CGAL_ext::Voxelizer>("voxelizer", p.voxelizer,
                                                   {{"aabb", CGAL_ext::Voxelizer::AABB_RAY_PARITY},
                                                    {"zbuffer", CGAL_ext::Voxelizer::Z_BUFFER},
                                                    {"side_of_mesh", CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH}})) |
-         P::poisson_solver(choice<CGAL_ext::Poisson_solver>("poisson_solver", p.poisson_solver,
+         P::experimental::poisson_solver(choice<CGAL_ext::Poisson_solver>("poisson_solver", p.poisson_solver,
                                                             {{"multigrid", CGAL_ext::Poisson_solver::MULTIGRID},
                                                              {"cg", CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT},
                                                              {"cholesky", CGAL_ext::Poisson_solver::CHOLESKY}})) |
-         P::solver_tolerance(p.solver_tolerance) | P::signature_ring(p.signature_ring) |
-         P::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
-         P::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
-         P::surface_boundary(p.surface_boundary.value_or(D::surface_boundary_for(s))) |
+         P::experimental::solver_tolerance(p.solver_tolerance) | P::experimental::signature_ring(p.signature_ring) |
+         P::experimental::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
+         P::experimental::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
+         P::experimental::surface_boundary(p.surface_boundary.value_or(D::surface_boundary_for(s))) |
          P::close_holes(p.close_holes) | P::memory_limit(p.memory_limit.value_or(D::memory_limit())) |
          P::threads(p.threads) | P::verbose(p.verbose) | P::statistics(statistics);
 }
@@ -202,10 +202,10 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
             P::exit_threshold(p.exit_threshold.value_or(CGAL_ext::defaults::exit_threshold_for(s))) |
             P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
             P::consensus_grids(p.consensus_grids.value_or(CGAL_ext::defaults::consensus_grids_for(s))) |
-            P::part_exit_threshold(p.part_exit_threshold) | P::core_region_slack(p.core_region_slack) |
-            P::cut_window(p.cut_window) | P::concave_cut_share(p.concave_cut_share) |
-            P::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
-            P::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
+            P::experimental::part_exit_threshold(p.part_exit_threshold) | P::experimental::core_region_slack(p.core_region_slack) |
+            P::experimental::cut_window(p.cut_window) | P::experimental::concave_cut_share(p.concave_cut_share) |
+            P::experimental::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
+            P::experimental::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
             P::segmentation_hierarchy(&hierarchy));
     std::vector<std::size_t> triangle_label(in.mesh.number_of_faces());
     for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
@@ -274,12 +274,12 @@ py::object signature(const py::handle& vertices, const py::handle& faces, const 
 
 // A mesh file through the tool's checked readers: (vertices (n, 3) float64, faces (m, 3) int64,
 // or a list of int64 arrays when not every face is a triangle), as in the file.
-py::tuple read_mesh(const std::string& path)
+py::tuple read_mesh(const std::string& path, double memory_limit)
 {
   tools::Input_mesh in;
   {
     py::gil_scoped_release no_gil;
-    in = tools::read_input_mesh(path);
+    in = tools::read_input_mesh(path, memory_limit);
   }
   py::array_t<double> v({static_cast<py::ssize_t>(in.points.size()), py::ssize_t(3)});
   auto vv = v.mutable_unchecked<2>();
@@ -394,10 +394,11 @@ PYBIND11_MODULE(poisson_segmentation, m)
       "signature(vertices, faces, *, return_statistics=False, **parameters)\n\n"
       "The Poisson signature of each face (float64), in mesh units squared; the signature's\n"
       "parameters as in segment().");
-  m.def("read", &read_mesh, py::arg("path"),
-        "read(path) -> (vertices, faces)\n\n"
+  m.def("read", &read_mesh, py::arg("path"), py::kw_only(), py::arg("memory_limit") = 0.0,
+        "read(path, *, memory_limit=0) -> (vertices, faces)\n\n"
         "A mesh file (OFF, OBJ, PLY, STL, each also .gz) through the tool's checked readers:\n"
         "vertices (n, 3) float64, faces (m, 3) int64, or a list of int64 arrays when some face is\n"
-        "not a triangle. Raises ValueError with the reason on a bad file.");
+        "not a triangle. Raises ValueError with the reason on a bad file, and on one whose bytes\n"
+        "(decompressed) would pass memory_limit bytes (0: 3/4 of the physical memory).");
   m.attr("__version__") = CGAL_EXT_VERSION_STRING;
 }

@@ -4,6 +4,7 @@
 #include <tools/generated_shapes.h>
 #include <tools/gzip_file.h>
 
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -181,7 +182,7 @@ void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangl
     throw std::runtime_error(name + ": the faces do not form a valid surface");
 }
 
-Input_mesh read_input_mesh(const std::string& path)
+Input_mesh read_input_mesh(const std::string& path, double memory_limit)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -193,20 +194,27 @@ Input_mesh read_input_mesh(const std::string& path)
   if(format.empty())
     throw std::runtime_error(path + ": unknown extension '" + fs::path(path).extension().string() +
                              "' (OFF, OBJ, PLY or STL, each also gzip-compressed as .gz)");
+  // The file's bytes are held whole while read: refused up front past the limit (the soup they
+  // make is at most about as large again, which the readers check against the byte count).
+  if(!(memory_limit > 0)) memory_limit = CGAL_ext::defaults::memory_limit();
+  const std::uintmax_t limit = static_cast<std::uintmax_t>((std::min)(memory_limit, 1.8e19));
+  auto over_limit = [&](std::uintmax_t bytes) {
+    return std::runtime_error(path + ": the file has " + std::to_string(bytes) + " bytes, more than the memory limit (" +
+                              std::to_string(limit) + " bytes)");
+  };
   Input_mesh in;
   std::string problem;
   if(is_gzip_path(path)) {
-    // Decompressed in memory, then read by the same checked readers as a plain file.
-    const std::uintmax_t limit = std::uintmax_t(1) << 34; // 16 GiB
-    std::string data = read_gzip_file(path, limit);
-    const std::uintmax_t size = data.size();
-    std::istringstream content(std::move(data));
-    problem = read_polygon_soup(content, format, size, in.points, in.polygons);
+    // Decompressed into one buffer, then read by the same checked readers as a plain file.
+    const Byte_buffer data = read_gzip_file(path, limit);
+    problem = read_polygon_soup(data.view(), format, in.points, in.polygons);
   } else {
     std::ifstream file(path, std::ios::binary);
     if(!file || file.peek() == std::ifstream::traits_type::eof())
       throw std::runtime_error(path + (file ? ": the file is empty" : ": cannot open it"));
-    problem = read_polygon_soup(file, format, fs::file_size(path, ec), in.points, in.polygons);
+    const std::uintmax_t size = fs::file_size(path, ec);
+    if(size > limit) throw over_limit(size);
+    problem = read_polygon_soup(file, format, size, in.points, in.polygons);
   }
   if(!problem.empty()) throw std::runtime_error(path + ": cannot read it as " + format + " (" + problem + ")");
   std::vector<std::array<std::size_t, 3>> triangles = triangulate_soup(in, path);
@@ -228,12 +236,27 @@ std::string flat_shape(const Input_mesh& in)
 {
   const std::size_t n = in.points.size();
   if(n == 0) return "";
+  // In units of the box's size (a power of two, exact): the squares of a mesh of 1e-200 or
+  // 1e200 units would underflow or overflow.
+  double extent = 0;
+  for(int a = 0; a < 3; ++a) {
+    double lo = in.points[0][a], hi = lo;
+    for(const Point& p : in.points) {
+      lo = (std::min)(lo, p[a]);
+      hi = (std::max)(hi, p[a]);
+    }
+    extent = (std::max)(extent, hi / 2 - lo / 2);
+  }
+  if(!(extent > 0)) return "all " + std::to_string(n) + " points coincide: there is no surface";
+  const int k = -std::ilogb(extent);
+  const auto scaled = [k](const Point& p) {
+    return Eigen::Vector3d(std::ldexp(p.x(), k), std::ldexp(p.y(), k), std::ldexp(p.z(), k));
+  };
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for(const Point& p : in.points) mean += Eigen::Vector3d(p.x(), p.y(), p.z());
-  mean /= static_cast<double>(n);
+  for(const Point& p : in.points) mean += scaled(p) / static_cast<double>(n);
   Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
   for(const Point& p : in.points) {
-    const Eigen::Vector3d d = Eigen::Vector3d(p.x(), p.y(), p.z()) - mean;
+    const Eigen::Vector3d d = scaled(p) - mean;
     covariance += d * d.transpose();
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance / static_cast<double>(n));

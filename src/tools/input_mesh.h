@@ -59,8 +59,10 @@ bool is_triangle_soup_a_polygon_mesh(const std::vector<std::array<std::size_t, 3
 void build_mesh(Input_mesh& in, std::vector<std::array<std::size_t, 3>>& triangles, const std::string& name);
 
 /// Reads OFF, OBJ, PLY or STL (by extension, each also as .gz) through the checked readers; throws std::runtime_error with a
-/// one-line reason on a missing, unreadable, empty or invalid file.
-Input_mesh read_input_mesh(const std::string& path);
+/// one-line reason on a missing, unreadable, empty or invalid file, and on one whose bytes (decompressed) would pass
+/// `memory_limit` (0: the library's default, 3/4 of the physical memory), which a `.gz` is refused by before it is inflated
+/// when its declared size passes it, else as soon as what it inflated does.
+Input_mesh read_input_mesh(const std::string& path, double memory_limit = 0);
 
 /// The format of `path` by its extension, in lower case ("off", "obj", "ply" or "stl"), or ""
 /// for any other file; a ".gz" after the extension is the file compressed ("mesh.off.gz": "off").

@@ -229,7 +229,13 @@ std::string quoted_start(std::string_view w) { return std::string(w.substr(0, 20
 std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
                            std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
 {
-  const std::string buffer = whole_file(is, size);
+  return read_ascii_off(whole_file(is, size), points, polygons);
+}
+
+std::string read_ascii_off(std::string_view buffer, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons)
+{
+  const std::uintmax_t size = buffer.size();
   Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
   auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
 
@@ -303,7 +309,12 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
 std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
                            std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size)
 {
-  const std::string buffer = whole_file(is, size);
+  return read_ascii_obj(whole_file(is, size), points, polygons);
+}
+
+std::string read_ascii_obj(std::string_view buffer, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons)
+{
   Line_scanner lines(buffer.data(), buffer.data() + buffer.size());
   auto at_line = [&] { return "line " + std::to_string(lines.line_number()); };
   points.clear();
@@ -342,27 +353,61 @@ std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
 }
 
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
-                                     std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+                              std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons)
+{
+  return read_polygon_soup(whole_file(is, size), format, points, polygons);
+}
+
+namespace {
+
+// `data` as a read-only, seekable stream, without a copy (std::istringstream copies its string).
+class Buffer_view : public std::streambuf
+{
+public:
+  explicit Buffer_view(std::string_view data)
+  {
+    char* begin = const_cast<char*>(data.data()); // never written: no put area, no putback
+    setg(begin, begin, begin + data.size());
+  }
+
+protected:
+  pos_type seekoff(off_type off, std::ios_base::seekdir dir, std::ios_base::openmode) override
+  {
+    char* target = (dir == std::ios_base::beg ? eback() : dir == std::ios_base::cur ? gptr() : egptr()) + off;
+    if(target < eback() || target > egptr()) return pos_type(off_type(-1));
+    setg(eback(), target, egptr());
+    return pos_type(target - eback());
+  }
+  pos_type seekpos(pos_type pos, std::ios_base::openmode which) override
+  {
+    return seekoff(off_type(pos), std::ios_base::beg, which);
+  }
+};
+
+} // namespace
+
+std::string read_polygon_soup(std::string_view data, const std::string& format, std::vector<Point>& points,
+                              std::vector<std::vector<std::size_t>>& polygons)
 {
   if(format == "ply") {
-    if(const std::string problem = ply_header_problem(is, size); !problem.empty()) return problem;
-    is.clear();
-    is.seekg(0);
-    return read_ply(whole_file(is, size), points, polygons);
+    Buffer_view view(data);
+    std::istream header(&view);
+    if(const std::string problem = ply_header_problem(header, data.size()); !problem.empty()) return problem;
+    return read_ply(data, points, polygons);
   }
-  if(format == "stl") return read_stl(whole_file(is, size), points, polygons);
-  if(format == "obj") return read_ascii_obj(is, points, polygons, size);
+  if(format == "stl") return read_stl(data, points, polygons);
+  if(format == "obj") return read_ascii_obj(data, points, polygons);
   if(format == "off") {
-    const std::string problem = read_ascii_off(is, points, polygons, size);
+    const std::string problem = read_ascii_off(data, points, polygons);
     if(problem != "binary") return problem;
-    is.clear();
-    is.seekg(0);
   }
   bool read = false;
   try {
     // CGAL's readers report on std::cerr; the tool's one-line reason is enough.
     Silenced_cerr quiet;
     const auto np = CGAL::parameters::verbose(false);
+    Buffer_view view(data);
+    std::istream is(&view);
     CGAL::IO::set_mode(is, CGAL::IO::BINARY);
     read = CGAL::IO::read_OFF(is, points, polygons, np); // OFF BINARY
   } catch(const std::exception&) {

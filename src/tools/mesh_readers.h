@@ -36,8 +36,10 @@ std::string ply_header_problem(std::istream& is, std::uintmax_t size);
 /// Our own reader because CGAL 5.5's OFF scanner, fed mutated files, reads past a colour
 /// buffer, sizes a face by an unchecked count and converts negative indices out of range (all
 /// found by the fuzzer).
+std::string read_ascii_off(std::string_view data, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons);
 std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
-                                  std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size);
+                           std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size);
 
 /// Reads an OBJ file into a polygon soup: `v` lines (the first three numbers) and `f` lines
 /// (`v`, `v/vt`, `v//vn`, `v/vt/vn`; negative indices count back from the last vertex read), one
@@ -45,15 +47,20 @@ std::string read_ascii_off(std::istream& is, std::vector<Point>& points,
 /// short of coordinates, a token that is not a number or an index, index 0, a relative index
 /// before the first vertex). CGAL's `read_OBJ`, which it replaced, gives the same soup on files it
 /// reads, and refused files with statements it does not know (`l`, for one).
+std::string read_ascii_obj(std::string_view data, std::vector<Point>& points,
+                           std::vector<std::vector<std::size_t>>& polygons);
 std::string read_ascii_obj(std::istream& is, std::vector<Point>& points,
                            std::vector<std::vector<std::size_t>>& polygons, std::uintmax_t size);
 
-/// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") of `size` bytes from `is`,
-/// opened in binary mode, into `points` and `polygons`; returns "" or the reason. ASCII OFF is
+/// Reads a polygon soup in `format` ("off", "obj", "ply" or "stl") from the file's bytes `data`
+/// into `points` and `polygons`; returns "" or the reason. ASCII OFF is
 /// read by `read_ascii_off()`, OBJ by `read_ascii_obj()`, PLY by `read_ply()` once
 /// `ply_header_problem()` accepts its header, STL by `read_stl()`, binary OFF by CGAL's reader.
+std::string read_polygon_soup(std::string_view data, const std::string& format, std::vector<Point>& points,
+                              std::vector<std::vector<std::size_t>>& polygons);
+/// The same for the first `size` bytes of `is` (read into one buffer).
 std::string read_polygon_soup(std::istream& is, const std::string& format, std::uintmax_t size,
-                                     std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons);
+                              std::vector<Point>& points, std::vector<std::vector<std::size_t>>& polygons);
 
 } // namespace tools
 

@@ -4,6 +4,9 @@
 Environment (set by ctest): CGAL_EXT_TOOL, the poisson_segment binary; CGAL_EXT_SAMPLE_MESH_DIR,
 CGAL's meshes (tests on them skip without it)."""
 import os
+import pathlib
+import resource
+import sys
 import subprocess
 import threading
 
@@ -122,7 +125,8 @@ def test_bad_input_is_a_value_error(vertices, faces, message):
 
 
 def test_the_librarys_error_is_a_value_error_with_its_message(torso, tmp_path):
-    status, stderr = tool(tmp_path, "--memory-limit", "0.00001", str(torso[0]))
+    # The generated torso (no file: reading a file is held to the limit too, and refused first).
+    status, stderr = tool(tmp_path, "--memory-limit", "0.00001")
     assert status == 1
     v, f = ps.read(str(torso[0]))
     with pytest.raises(ValueError) as error:
@@ -130,6 +134,23 @@ def test_the_librarys_error_is_a_value_error_with_its_message(torso, tmp_path):
     assert str(error.value) in stderr  # the tool prints the same message, with its flag after it
     with pytest.raises(ValueError, match="a flat surface: all 3 points lie in one plane"):
         ps.segment(np.eye(3), [[0, 1, 2]])
+
+
+def test_read_is_held_to_the_memory_limit(torso, tmp_path):
+    with pytest.raises(ValueError, match="more than the memory limit"):
+        ps.read(str(torso[0]), memory_limit=1e4)
+    # A 3 MB gzip bomb (3.2 GB of spaces) in a process whose address space is capped at 1.5 GB:
+    # refused by its declared size, and by its expansion when the declared size lies.
+    sys.path.insert(0, str(pathlib.Path(__file__).resolve().parents[1]))
+    import make_hostile_files
+    for name, declared in (("bomb.off.gz", None), ("lying.off.gz", 100)):
+        bomb = tmp_path / name
+        make_hostile_files.write_bomb(str(bomb), 3_200_000_000, declared)
+        code = f"import poisson_segmentation as ps\ntry:\n ps.read({str(bomb)!r}, memory_limit=1e9)\nexcept ValueError as e: print(e)"
+        cap = lambda: resource.setrlimit(resource.RLIMIT_AS, (1536 << 20, 1536 << 20))
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, preexec_fn=cap, timeout=120)
+        assert r.returncode == 0, r.stderr
+        assert "more than the memory limit" in r.stdout or "decompression bomb" in r.stdout, r.stdout
 
 
 def test_bad_parameters(torso):

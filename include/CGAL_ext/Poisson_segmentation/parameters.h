@@ -177,43 +177,51 @@ using internal_np::operator|;
   }
 
 CGAL_EXT_NAMED_PARAMETER(voxel_resolution)
+CGAL_EXT_NAMED_PARAMETER(statistics)
+CGAL_EXT_NAMED_PARAMETER(segmentation_method)
+CGAL_EXT_NAMED_PARAMETER(decomposition_strategy)
+CGAL_EXT_NAMED_PARAMETER(exit_threshold)
+CGAL_EXT_NAMED_PARAMETER(refine_boundaries)
+CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
+CGAL_EXT_NAMED_PARAMETER(decomposition_log)
+CGAL_EXT_NAMED_PARAMETER(signature_map)
+CGAL_EXT_NAMED_PARAMETER(close_holes)
+CGAL_EXT_NAMED_PARAMETER(memory_limit)
+CGAL_EXT_NAMED_PARAMETER(max_depth)
+CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
+CGAL_EXT_NAMED_PARAMETER(threads)
+CGAL_EXT_NAMED_PARAMETER(consensus_grids)
+
+/// The research switches: the choices the defaults were measured against (`doc/measurements.md`),
+/// read by the benchmarks and the tests. Each default is a fixed choice of the method; a user
+/// has no reason to set these, and they may change or go without notice.
+namespace experimental {
+
 CGAL_EXT_NAMED_PARAMETER(voxelizer)
 CGAL_EXT_NAMED_PARAMETER(poisson_solver)
 CGAL_EXT_NAMED_PARAMETER(solver_tolerance)
 CGAL_EXT_NAMED_PARAMETER(signature_ring)
-CGAL_EXT_NAMED_PARAMETER(statistics)
 CGAL_EXT_NAMED_PARAMETER(maximum_voxels)
-CGAL_EXT_NAMED_PARAMETER(segmentation_method)
-CGAL_EXT_NAMED_PARAMETER(decomposition_strategy)
-CGAL_EXT_NAMED_PARAMETER(exit_threshold)
 CGAL_EXT_NAMED_PARAMETER(min_part_size)
 CGAL_EXT_NAMED_PARAMETER(max_part_fraction)
-CGAL_EXT_NAMED_PARAMETER(refine_boundaries)
 CGAL_EXT_NAMED_PARAMETER(refinement_band)
 CGAL_EXT_NAMED_PARAMETER(refinement_convex_weight)
 CGAL_EXT_NAMED_PARAMETER(refinement_edge_length_weighting)
 CGAL_EXT_NAMED_PARAMETER(refinement_denoised_creases)
 CGAL_EXT_NAMED_PARAMETER(denoised_geodesics)
 CGAL_EXT_NAMED_PARAMETER(gorelick_fraction)
-CGAL_EXT_NAMED_PARAMETER(segmentation_statistics)
-CGAL_EXT_NAMED_PARAMETER(decomposition_log)
-CGAL_EXT_NAMED_PARAMETER(signature_map)
 CGAL_EXT_NAMED_PARAMETER(core_face_selection)
 CGAL_EXT_NAMED_PARAMETER(peak_face_rule)
 CGAL_EXT_NAMED_PARAMETER(stump_boundary_ratio)
 CGAL_EXT_NAMED_PARAMETER(cut_window)
 CGAL_EXT_NAMED_PARAMETER(concave_cut_share)
-CGAL_EXT_NAMED_PARAMETER(close_holes)
-CGAL_EXT_NAMED_PARAMETER(memory_limit)
 CGAL_EXT_NAMED_PARAMETER(principal_frame)
 CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
 CGAL_EXT_NAMED_PARAMETER(surface_boundary)
-CGAL_EXT_NAMED_PARAMETER(max_depth)
 CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
-CGAL_EXT_NAMED_PARAMETER(segmentation_hierarchy)
-CGAL_EXT_NAMED_PARAMETER(threads)
-CGAL_EXT_NAMED_PARAMETER(consensus_grids)
+
+} // namespace experimental
 
 #undef CGAL_EXT_NAMED_PARAMETER
 

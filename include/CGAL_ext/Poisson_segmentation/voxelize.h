@@ -28,6 +28,9 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
 /// (`poisson_shape_signature()` and `poisson_segmentation()` lay theirs in the shape's principal
 /// frame unless `principal_frame(false)`).
 ///
+/// Those marked (experimental) are in `CGAL_ext::parameters::experimental`: research switches,
+/// each default the method's measured choice (`doc/library.md`).
+///
 /// \cgalNamedParamsBegin
 ///   \cgalParamNBegin{voxel_resolution}
 ///     \cgalParamDescription{voxels along the longest side of the bounding box, two of margin on each end}
@@ -35,12 +38,12 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
 ///     \cgalParamDefault{`CGAL_ext::defaults::voxel_resolution` (64)}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{voxelizer}
-///     \cgalParamDescription{the inside test}
+///     \cgalParamDescription{(experimental) the inside test}
 ///     \cgalParamType{`CGAL_ext::Voxelizer`}
 ///     \cgalParamDefault{`Voxelizer::AABB_RAY_PARITY`}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{maximum_voxels}
-///     \cgalParamDescription{grids with more voxels are refused with `Invalid_input_error`}
+///     \cgalParamDescription{(experimental) grids with more voxels are refused with `Invalid_input_error`}
 ///     \cgalParamType{double}
 ///     \cgalParamDefault{1.2e9}
 ///   \cgalParamNEnd

@@ -50,7 +50,8 @@ inline double crease_cost(const Dual_edge& e, double convex_weight, bool denoise
 
 /// The share, by length, of the boundary of label `part` with the other labelled faces that
 /// lies on concave edges folded by more than `crease_degrees`, on the denoised surface (see
-/// `Dual_edge`); 1 for a part without boundary. `faces` (by index) hold every face of the part.
+/// `Dual_edge`); 0 for a part without boundary (refined away to nothing, it cuts nothing off).
+/// `faces` (by index) hold every face of the part.
 inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>& label, int part,
                                      const std::vector<std::size_t>& faces, double crease_degrees)
 {
@@ -64,7 +65,7 @@ inline double concave_boundary_share(const Dual_graph& d, const std::vector<int>
       if(e.denoised_concave && e.denoised_cos_angle < cos_crease) concave += e.shared_edge_length;
     });
   }
-  return total > 0 ? concave / total : 1.0;
+  return total > 0 ? concave / total : 0.0;
 }
 
 /// What a refinement works on: the part and the main part (`region`), the faces on the boundary

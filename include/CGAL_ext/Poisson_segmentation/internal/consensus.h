@@ -109,6 +109,19 @@ inline std::vector<int> part_support(const std::vector<int>& labels, const std::
   return support;
 }
 
+/// `label` with every part deeper than `depth` replaced by its ancestor at `depth` (`hierarchy`
+/// by label, parents before children, as `segment_components` numbers them).
+inline std::vector<int> labels_at_depth(const std::vector<int>& label, const std::vector<Segmented_part>& hierarchy,
+                                        int depth)
+{
+  std::vector<int> kept(hierarchy.size());
+  for(std::size_t l = 0; l < hierarchy.size(); ++l)
+    kept[l] = hierarchy[l].level <= depth ? static_cast<int>(l) : kept[static_cast<std::size_t>(hierarchy[l].parent)];
+  std::vector<int> out(label.size());
+  for(std::size_t f = 0; f < label.size(); ++f) out[f] = kept[static_cast<std::size_t>(label[f])];
+  return out;
+}
+
 /// One grid's segmentation, with what it reports.
 struct Grid_segmentation
 {
@@ -117,6 +130,7 @@ struct Grid_segmentation
   Poisson_segmentation_statistics statistics;
   std::vector<Decomposition_step> log;
   std::vector<Segmented_part> hierarchy;
+  Poisson_signature_result signature; ///< kept only when the chosen grid is segmented again
   std::exception_ptr failure;
 };
 
@@ -134,7 +148,15 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
   const Signature_settings signature_settings = read_signature_settings(np);
   const std::vector<int> resolutions = consensus_resolutions(signature_settings.resolution, settings.consensus_grids);
   std::vector<Grid_segmentation> grids(resolutions.size());
-  Segmentation_settings quiet = settings;
+  // The grids vote on their labels at the strategy's default depth, whatever the depth asked
+  // for: every depth then keeps the same grid, so that depth d refines depth d - 1 (a vote at
+  // each depth kept different grids; on the first level's parts alone it scored 0.132 on the PSB
+  // against 0.129). At another depth the chosen grid is segmented again.
+  const int vote_depth = defaults::max_depth_for(settings.decomposition.strategy);
+  const bool again = settings.max_depth != vote_depth;
+  Segmentation_settings voting = settings;
+  voting.max_depth = vote_depth;
+  Segmentation_settings quiet = voting;
   quiet.verbose = false;
   const auto start = std::chrono::steady_clock::now();
   // The grids differ only in the signature: the mesh's geometry, read in the same frame by each,
@@ -161,18 +183,18 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
       one.threads = 1;
       one.verbose = i == 0 && signature_settings.verbose;
       Poisson_signature_result signature = signature_on_grid(tm, np, geometry, one, i == 0 ? seconds_geometry : 0);
-      g.label = segment_components(tm, signature, i == 0 ? settings : quiet, np, g.statistics, &g.log, &g.hierarchy,
-                                   &dual);
+      g.label = segment_components(tm, signature, i == 0 && !again ? voting : quiet, np, g.statistics, &g.log,
+                                   &g.hierarchy, &dual);
       g.statistics.seconds_dual_graph += seconds_dual_graph;
-      if(i == 0) main = std::move(signature);
+      if(i == 0)
+        main = std::move(signature);
+      else if(again)
+        g.signature = std::move(signature);
     } catch(...) {
       g.failure = std::current_exception();
     }
   });
   if(grids[0].failure) std::rethrow_exception(grids[0].failure);
-  // The vote is on the labels at the depth asked for (on the first level's parts alone it let a
-  // grid's extra part of a part through, and scored 0.177 on the PSB against 0.175), so runs with
-  // different `max_depth` may keep different grids: each output's hierarchy is still one grid's.
   std::vector<std::size_t> voters;
   std::vector<std::vector<int>> labelings;
   for(std::size_t i = 0; i < grids.size(); ++i)
@@ -181,9 +203,21 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
       labelings.push_back(grids[i].label);
     }
   const std::vector<double> area = face_areas(main.geometry);
-  double spread = 0;
-  const std::size_t chosen = medoid_labeling(labelings, area, &spread);
+  const std::size_t chosen = medoid_labeling(labelings, area);
   Grid_segmentation& g = grids[voters[chosen]];
+  // The spread and a shallower answer's support are those of the grids' parts at its depth.
+  if(settings.max_depth < vote_depth)
+    for(std::size_t v = 0; v < voters.size(); ++v)
+      labelings[v] = labels_at_depth(labelings[v], grids[voters[v]].hierarchy, settings.max_depth);
+  if(again) {
+    const Poisson_signature_result& signature = voters[chosen] == 0 ? main : g.signature;
+    g.statistics = Poisson_segmentation_statistics();
+    g.log.clear();
+    g.label = segment_components(tm, signature, settings, np, g.statistics, &g.log, &g.hierarchy, &dual);
+    g.statistics.seconds_dual_graph += seconds_dual_graph;
+  }
+  double spread = 0;
+  medoid_labeling(labelings, area, &spread);
   const std::vector<int> support = part_support(g.label, labelings, area);
   for(Segmented_part& part : g.hierarchy) part.support = support[part.label];
   main.statistics.threads = signature_settings.threads;

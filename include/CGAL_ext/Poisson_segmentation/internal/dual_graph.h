@@ -272,9 +272,16 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
       e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
       // The neighbour's centroid above this face's plane: the surface folds inwards.
       e.concave = dot3(d.normal[fi], sub(d.centroid[gi], d.centroid[fi])) > 0;
-      e.denoised_cos_angle =
-          static_cast<float>((std::max)(-1.0, (std::min)(1.0, dot3(denoised_normal[fi], denoised_normal[gi]))));
-      e.denoised_concave = dot3(denoised_normal[fi], sub(denoised_centroid[gi], denoised_centroid[fi])) > 0;
+      // Denoising that turns a face over removes no noise: it has folded a shape of a few faces
+      // (a tetrahedron's pass through each other). An edge of such a face keeps the mesh's fold.
+      if(dot3(denoised_normal[fi], d.normal[fi]) > 0 && dot3(denoised_normal[gi], d.normal[gi]) > 0) {
+        e.denoised_cos_angle =
+            static_cast<float>((std::max)(-1.0, (std::min)(1.0, dot3(denoised_normal[fi], denoised_normal[gi]))));
+        e.denoised_concave = dot3(denoised_normal[fi], sub(denoised_centroid[gi], denoised_centroid[fi])) > 0;
+      } else {
+        e.denoised_cos_angle = static_cast<float>(e.cos_angle);
+        e.denoised_concave = e.concave;
+      }
       ends[k++] = {fi, gi};
     });
   });

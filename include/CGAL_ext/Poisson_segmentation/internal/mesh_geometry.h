@@ -12,6 +12,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/Named_function_parameters.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
@@ -52,6 +53,9 @@ struct Mesh_geometry
   // identity as read, the shape's principal frame after `move_to_principal_frame()`.
   std::array<double, 3> frame_origin = {{0, 0, 0}};
   std::array<std::array<double, 3>, 3> frame_axes = {{{{1, 0, 0}}, {{0, 1, 0}}, {{0, 0, 1}}}};
+  // ... all times 2^scale_exponent (`normalize_scale()`): lengths in the geometry's units are
+  // 2^scale_exponent times the mesh's, areas and signatures 2^(2 scale_exponent) times.
+  int scale_exponent = 0;
 
   /// A point of the geometry's frame in the mesh's own coordinates.
   std::array<double, 3> to_mesh_coordinates(const std::array<double, 3>& q) const
@@ -59,6 +63,7 @@ struct Mesh_geometry
     std::array<double, 3> p = frame_origin;
     for(int i = 0; i < 3; ++i)
       for(int a = 0; a < 3; ++a) p[a] += q[i] * frame_axes[i][a];
+    for(double& x : p) x = std::ldexp(x, -scale_exponent);
     return p;
   }
 
@@ -81,6 +86,30 @@ struct Mesh_geometry
     return result;
   }
 };
+
+/// Scales the points by the power of two that brings the box's longest side into [1, 2): a
+/// mesh of 1e-200 or 1e200 units is then computed with as one of 1 (the squares of its lengths
+/// would underflow or overflow), and since a power of two scales every rounding exactly, a mesh
+/// of ordinary size gets the very labels it would get unscaled. Call it before the frame moves.
+inline void normalize_scale(Mesh_geometry& g)
+{
+  double extent = 0, magnitude = 0;
+  for(int a = 0; a < 3; ++a) {
+    extent = (std::max)(extent, g.hi[a] / 2 - g.lo[a] / 2); // halves: no overflow
+    magnitude = (std::max)({magnitude, std::abs(g.lo[a]), std::abs(g.hi[a])});
+  }
+  if(!(extent > 0) || !std::isfinite(magnitude)) return;
+  // Far from the origin for its size, the coordinates themselves must stay finite.
+  const int k = (std::min)(-std::ilogb(extent) - 1, 1000 - std::ilogb(magnitude));
+  if(k == 0) return;
+  g.scale_exponent = k;
+  for(auto& p : g.points)
+    for(double& x : p) x = std::ldexp(x, k);
+  for(int a = 0; a < 3; ++a) {
+    g.lo[a] = std::ldexp(g.lo[a], k);
+    g.hi[a] = std::ldexp(g.hi[a], k);
+  }
+}
 
 /// Area of each face (a fan from its first vertex; 0 for fewer than 3 vertices).
 inline std::vector<double> face_areas(const Mesh_geometry& g)

@@ -21,6 +21,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <chrono>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,18 @@ struct Poisson_signature_result
   Mesh_geometry geometry;
   Voxel_grid grid;
   Poisson_solution solution;
-  std::vector<double> face_signature; // by face index, in mesh units (h^2 times grid units)
+  std::vector<double> face_signature; // by face index, h^2 times grid units, h in the geometry's units
   Poisson_signature_statistics statistics;
+
+  /// The signature in the mesh's own units (`face_signature` is in the geometry's, which
+  /// `normalize_scale` made of ordinary size): exact, a power of two.
+  double to_mesh_units() const { return std::ldexp(1.0, -2 * geometry.scale_exponent); }
+  std::vector<double> mesh_unit_signature() const
+  {
+    std::vector<double> w = face_signature;
+    for(double& x : w) x *= to_mesh_units();
+    return w;
+  }
 };
 
 /// The `voxel_resolution` asked for.
@@ -101,7 +112,8 @@ Signature_settings read_signature_settings(const NamedParameters& np)
 }
 
 /// The mesh's geometry as every grid reads it: holes counted (an open mesh is refused unless
-/// `close_holes`), moved to the shape's principal frame unless asked otherwise.
+/// `close_holes`), scaled by a power of two to a size of about 1, moved to the shape's principal
+/// frame unless asked otherwise.
 template <typename TriangleMesh, typename NamedParameters>
 Mesh_geometry signature_geometry(const TriangleMesh& tm, const NamedParameters& np, const Signature_settings& s)
 {
@@ -111,6 +123,7 @@ Mesh_geometry signature_geometry(const TriangleMesh& tm, const NamedParameters& 
                                   std::to_string(geometry.number_of_border_edges) +
                                   " border edges (refused: close_holes is false)",
                               "close_holes");
+  normalize_scale(geometry);
   if(s.in_principal_frame) move_to_principal_frame(geometry);
   return geometry;
 }
@@ -139,7 +152,7 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   r.statistics.seconds_voxelize = seconds_geometry + seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);
-  r.statistics.voxel_size = r.grid.voxel_size();
+  r.statistics.voxel_size = std::ldexp(r.grid.voxel_size(), -r.geometry.scale_exponent);
   if(r.statistics.inside_voxels == 0)
     throw Invalid_input_error("no voxel centre is inside the mesh (is it closed and of some thickness? "
                               "raise voxel_resolution)",
