@@ -97,8 +97,9 @@ def main():
             train = [score(r, lambda m: fold[m] != k) for r in results]
             best = min(range(len(results)), key=lambda i: (train[i], i))
             held_out.append(fold_score(results[best], k))
-        print(f"| *choosing among* `{group.strip()}` | cross-validated | {statistics.fmean(held_out):.4f} | "
-              f"{statistics.stdev(held_out):.4f} | |", flush=True)
+        print(f"| choosing the best of `{group.strip()}` on four folds, scored on the fifth | "
+              f"{statistics.fmean(held_out):.4f} (cross-validated; spread over folds {statistics.stdev(held_out):.4f}) | | | |",
+              flush=True)
 
 
 if __name__ == "__main__":

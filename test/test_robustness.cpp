@@ -250,6 +250,17 @@ TEST(Robustness, MemoryBoundIsCheckedBeforeAllocating)
     EXPECT_NE(std::string(e.what()).find("a grid of 2048x2048x2048 voxels would need about"), std::string::npos)
         << e.what();
   }
+  // The dual graph's estimate (about 420 bytes per face) is checked before it is built: 81,920
+  // faces need about 35 MB, where the grids' would fit in 20 MB.
+  const Mesh fine = to_mesh(tools::make_icosphere({{0, 0, 0}}, 1.0, 6));
+  try {
+    segment(fine, P::memory_limit(20e6));
+    ADD_FAILURE() << "no refusal";
+  } catch(const CGAL_ext::Invalid_input_error& e) {
+    EXPECT_NE(std::string(e.what()).find("the dual graph of 81920 faces would need about 0.0"), std::string::npos)
+        << e.what();
+    EXPECT_EQ(std::string(e.parameter()), "memory_limit");
+  }
   // The estimate is filled in and below the limit on an accepted run.
   const auto s = signature_statistics(m);
   EXPECT_GT(s.estimated_bytes, 14.0 * s.grid_size[0] * s.grid_size[1] * s.grid_size[2]);

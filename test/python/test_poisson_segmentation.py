@@ -151,6 +151,14 @@ def test_read_is_held_to_the_memory_limit(torso, tmp_path):
         r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, preexec_fn=cap, timeout=120)
         assert r.returncode == 0, r.stderr
         assert "more than the memory limit" in r.stdout or "decompression bomb" in r.stdout, r.stdout
+    # A tetrahedron of 1e-200 and one of 1e200 units under the same cap: one part each.
+    code = ("import numpy as np, poisson_segmentation as ps\n"
+            "v = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], float)\n"
+            "f = [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]\n"
+            "print([int(ps.segment(v * s, f).max()) + 1 for s in (1e-200, 1.0, 1e200)])")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, preexec_fn=cap, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert r.stdout.strip() == "[1, 1, 1]", r.stdout
 
 
 def test_bad_parameters(torso):

@@ -261,10 +261,12 @@ constexpr bool surface_boundary = false;
 /// Open meshes are closed for the inside test (each hole fanned from its centre); `false`
 /// refuses them with `Invalid_input_error`.
 constexpr bool close_holes = true;
-/// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen on the PSB (README)
+/// The exit threshold of the package's strategy (`ALL_BRANCHES`), chosen by 5-fold
+/// cross-validation on the PSB (a plateau from 0.15 to 0.2, whose gains are most uniform at 0.2:
+/// doc/measurements.md)
 /// together with the crease test (`concave_cut_share`), which refuses the weak cuts a threshold
 /// this low lets through where they lie on no concave crease (0.3 without the test).
-constexpr double exit_threshold = 0.25;
+constexpr double exit_threshold = 0.2;
 /// The core face of the package's strategy: robust to junction spikes (README).
 constexpr Core_face_selection core_face_selection = Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
 /// With `NEAREST_TO_DEEPEST_VOXEL`, a positive value measures geodesic distances from every face

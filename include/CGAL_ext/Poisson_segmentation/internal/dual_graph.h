@@ -5,6 +5,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_DUAL_GRAPH_H
 
+#include <CGAL_ext/Poisson_segmentation/internal/memory_estimate.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
@@ -169,6 +170,10 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::size_t n = geometry.faces.size();
+  check_memory(estimated_dual_graph_bytes(static_cast<double>(n), static_cast<double>(geometry.points.size())),
+               CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::memory_limit),
+                                                  defaults::memory_limit()),
+               "the dual graph of " + std::to_string(n) + " faces", "raise memory_limit");
 
   Dual_graph d;
   d.centroid.assign(n, {{0, 0, 0}});

@@ -31,12 +31,19 @@ inline std::string gigabytes(double bytes)
   return buffer;
 }
 
-/// Throws `Invalid_input_error` naming the estimate, the limit and the parameter to change.
-inline void check_memory(double bytes, double limit, const std::string& what)
+/// Peak bytes of the dual graph and the arrays built with it, counted from them: per face the
+/// centroid, normal and area, the denoised surface's centroid and normal, the denoising's
+/// neighbour lists and about three edges (the graph's and the lists it is built from); per
+/// vertex the denoised point, its normal and the step's copy.
+inline double estimated_dual_graph_bytes(double faces, double vertices) { return 420.0 * faces + 80.0 * vertices; }
+
+/// Throws `Invalid_input_error` naming the estimate, the limit and what to change.
+inline void check_memory(double bytes, double limit, const std::string& what,
+                         const std::string& advice = "lower voxel_resolution, or raise memory_limit")
 {
   if(bytes > limit)
     throw Invalid_input_error(what + " would need about " + gigabytes(bytes) + ", over the memory limit of " +
-                                  gigabytes(limit) + " (lower voxel_resolution, or raise memory_limit)",
+                                  gigabytes(limit) + " (" + advice + ")",
                               "memory_limit");
 }
 
