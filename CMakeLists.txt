@@ -14,6 +14,7 @@ option(CGAL_EXT_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(CGAL_EXT_BUILD_EXAMPLES "Build the example programs" ON)
 option(CGAL_EXT_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(CGAL_EXT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (scripts/sanitize)" OFF)
+option(CGAL_EXT_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize builds the concurrency tests so)" OFF)
 option(CGAL_EXT_BUILD_FUZZERS "Build the libFuzzer target (needs clang; scripts/fuzz)" OFF)
 
 if(CGAL_EXT_SANITIZE)
@@ -22,6 +23,11 @@ if(CGAL_EXT_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fsanitize-recover=float-cast-overflow
                       -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(CGAL_EXT_SANITIZE_THREAD)
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=thread)
 endif()
 
 if(CGAL_EXT_BUILD_FUZZERS)

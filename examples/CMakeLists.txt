@@ -7,7 +7,7 @@ endif()
 foreach(example voxelize_mesh poisson_potential shape_signature coarse_decomposition refine_boundaries poisson_segmentation compare_with_sdf
         segment_polyhedron segment_with_point_map)
   add_executable(${example} ${example}.cpp)
-  target_link_libraries(${example} PRIVATE CGAL_ext_tools)
+  target_link_libraries(${example} PRIVATE CGAL_ext::CGAL_ext) # installed headers only: each can be copied out
   target_compile_definitions(${example} PRIVATE CGAL_EXT_DEFAULT_MESH="${_default_mesh}")
 endforeach()
 

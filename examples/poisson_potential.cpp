@@ -5,7 +5,7 @@
 //
 //   poisson_potential [MESH] [OUTPUT.ply] [RESOLUTION]   (default: CGAL's elephant, potential.ply, 64)
 
-#include <tools/colours.h>
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
 
@@ -50,7 +50,7 @@ int main(int argc, char** argv)
     for(int j = 0; j < grid.size(1); ++j)
       for(int i = 0; i < grid.size(0); ++i) {
         if(!kept(i, j, k)) continue;
-        const auto colour = tools::heat_colour(u.potential[grid.index(i, j, k)] / u.max_potential);
+        const auto colour = CGAL_ext::heat_colour(u.potential[grid.index(i, j, k)] / u.max_potential);
         for(int axis = 0; axis < 3; ++axis)
           for(int side = 0; side < 2; ++side) {
             int n[3] = {i, j, k};

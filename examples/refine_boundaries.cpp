@@ -4,7 +4,7 @@
 //
 //   refine_boundaries [MESH]     (default: CGAL's elephant; writes coarse.ply and refined.ply)
 
-#include <tools/colours.h>
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -58,7 +58,7 @@ int main(int argc, char** argv)
     }
     std::cout << '\n';
     for(auto f : mesh.faces()) {
-      const auto c = tools::label_colour(part[f]);
+      const auto c = CGAL_ext::label_colour(part[f]);
       colour[f] = CGAL::IO::Color(c[0], c[1], c[2]);
     }
     std::ofstream out(refine ? "refined.ply" : "coarse.ply");

@@ -4,7 +4,7 @@
 //
 //   shape_signature [MESH] [OUTPUT.ply]     (default: CGAL's elephant, signature.ply)
 
-#include <tools/colours.h>
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_shape_signature.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -52,7 +52,7 @@ int main(int argc, char** argv)
   auto colour = mesh.add_property_map<Mesh::Face_index, Color>("f:color").first;
   for(auto f : mesh.faces()) {
     const double t = hi > lo ? (signature[f] - lo) / (hi - lo) : 0.0;
-    const auto c = tools::heat_colour(t);
+    const auto c = CGAL_ext::heat_colour(t);
     colour[f] = Color(c[0], c[1], c[2]);
   }
   std::ofstream out(output);

@@ -1,5 +1,6 @@
 add_subdirectory(tools)
 add_subdirectory(python)
+add_subdirectory(blender)
 
 find_package(Threads REQUIRED)
 add_executable(poisson_segment poisson_segment/main.cpp poisson_segment/options.cpp poisson_segment/segment_mesh.cpp

@@ -3,12 +3,21 @@ include(GoogleTest)
 
 # One binary for the whole suite: CGAL's templates compile slowly, so files are few and large.
 add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_segmentation.cpp
-                            test_metrics.cpp test_robustness.cpp test_mesh_readers.cpp)
+                            test_metrics.cpp test_robustness.cpp test_mesh_readers.cpp test_concurrency.cpp)
 target_link_libraries(poisson_tests PRIVATE CGAL_ext_tools GTest::gtest GTest::gtest_main)
 if(CGAL_EXT_SAMPLE_MESH_DIR)
   target_compile_definitions(poisson_tests PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
 endif()
 gtest_discover_tests(poisson_tests DISCOVERY_TIMEOUT 60)
+
+# The concurrent calls alone, for the ThreadSanitizer build (scripts/sanitize builds this target
+# only): it needs neither the tools library nor the other stages' tests.
+add_executable(concurrency_tests EXCLUDE_FROM_ALL test_concurrency.cpp)
+target_include_directories(concurrency_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(concurrency_tests PRIVATE CGAL_ext::CGAL_ext GTest::gtest GTest::gtest_main)
+if(CGAL_EXT_SAMPLE_MESH_DIR)
+  target_compile_definitions(concurrency_tests PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
+endif()
 
 add_test(NAME poisson_segment_tool
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/tool_test.sh $<TARGET_FILE:poisson_segment> "${CGAL_EXT_SAMPLE_MESH_DIR}")
@@ -46,4 +55,12 @@ if(TARGET poisson_segmentation_python)
     set_tests_properties(python_example PROPERTIES ENVIRONMENT "${python_environment}"
                          PASS_REGULAR_EXPRESSION "elephant.off: 5558 faces, [0-9]+ parts")
   endif()
+endif()
+
+# The Blender add-on in a headless Blender (skipped without Blender or CGAL's meshes).
+if(TARGET blender_addon)
+  add_test(NAME blender_addon
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/blender_test.sh $<TARGET_FILE:poisson_segment>
+                   ${CMAKE_BINARY_DIR}/blender/poisson_segmentation_addon.zip "${CGAL_EXT_SAMPLE_MESH_DIR}")
+  set_tests_properties(blender_addon PROPERTIES SKIP_RETURN_CODE 77)
 endif()

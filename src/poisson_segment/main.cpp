@@ -7,14 +7,11 @@
 #include "report.h"
 #include "segment_mesh.h"
 
-#include <tools/huge_pages.h>
-
 #include <iostream>
 #include <new>
 
 int main(int argc, char** argv)
 {
-  tools::restart_with_huge_pages(argv); // a third faster on a 56k-face mesh; the same labels
   using namespace poisson_segment;
   Options o;
   try {

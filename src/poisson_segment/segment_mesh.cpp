@@ -2,12 +2,12 @@
 
 #include "segment_mesh.h"
 
-#include <tools/colours.h>
 #include <tools/output_files.h>
 #include <tools/per_face_files.h>
 #include <tools/sdf_segmentation.h>
 #include <tools/stopwatch.h>
 
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
@@ -94,8 +94,8 @@ Mesh_result segment_mesh(const Options& o)
   if(!o.ply_file.empty()) {
     std::vector<std::array<unsigned char, 3>> colour(signature.size());
     for(std::size_t f = 0; f < signature.size(); ++f)
-      colour[f] = o.signature_only ? tools::heat_colour(result.max_signature > 0 ? signature[f] / result.max_signature : 0)
-                                   : tools::label_colour(label[f]);
+      colour[f] = o.signature_only ? CGAL_ext::heat_colour(result.max_signature > 0 ? signature[f] / result.max_signature : 0)
+                                   : CGAL_ext::label_colour(label[f]);
     tools::stage_ply(files, o.ply_file, in, colour, o.signature_only ? nullptr : &label,
                      with_signature ? &signature : nullptr);
   }

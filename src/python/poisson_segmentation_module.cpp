@@ -7,6 +7,7 @@
 #include <tools/input_mesh.h>
 #include <tools/mesh_readers.h>
 
+#include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_segmentation.h>
 
 #include <pybind11/numpy.h>
@@ -400,5 +401,26 @@ PYBIND11_MODULE(poisson_segmentation, m)
         "vertices (n, 3) float64, faces (m, 3) int64, or a list of int64 arrays when some face is\n"
         "not a triangle. Raises ValueError with the reason on a bad file, and on one whose bytes\n"
         "(decompressed) would pass memory_limit bytes (0: 3/4 of the physical memory).");
+  m.def(
+      "defaults",
+      []() {
+        namespace D = CGAL_ext::defaults;
+        const CGAL_ext::Decomposition_strategy all = CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
+        py::dict d;
+        d["voxel_resolution"] = D::voxel_resolution;
+        d["exit_threshold"] = D::exit_threshold_for(all);
+        d["max_depth"] = D::max_depth_for(all);
+        d["consensus_grids"] = D::consensus_grids_for(all);
+        d["threads"] = D::threads;
+        d["refine_boundaries"] = D::refine_boundaries;
+        return d;
+      },
+      "defaults() -> dict\n\n"
+      "The library's defaults of segment()'s main parameters (voxel_resolution, exit_threshold,\n"
+      "max_depth, consensus_grids, threads, refine_boundaries), for front ends that show them.");
+  m.def(
+      "part_colour", [](std::size_t label) { return CGAL_ext::label_colour(label); }, py::arg("label"),
+      "part_colour(label) -> (r, g, b)\n\n"
+      "The colour the tool draws part `label` in (0-255 each), as its PLY output has it.");
   m.attr("__version__") = CGAL_EXT_VERSION_STRING;
 }

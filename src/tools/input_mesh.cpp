@@ -5,8 +5,8 @@
 #include <tools/gzip_file.h>
 
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
-#include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -331,9 +331,9 @@ std::vector<std::size_t> per_input_face_label(const Input_mesh& in, const std::v
 
 std::vector<double> input_face_areas(const Input_mesh& in)
 {
-  const std::vector<double> triangle_area = CGAL_ext::face_areas(in.mesh);
   std::vector<double> area(in.polygons.size(), 0.0);
-  for(std::size_t t = 0; t < triangle_area.size(); ++t) area[in.input_face[t]] += triangle_area[t];
+  for(auto f : in.mesh.faces())
+    area[in.input_face[static_cast<std::size_t>(f)]] += CGAL::Polygon_mesh_processing::face_area(f, in.mesh);
   return area;
 }
 

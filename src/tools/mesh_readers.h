@@ -4,7 +4,7 @@
 #ifndef CGAL_EXT_TOOLS_MESH_READERS_H
 #define CGAL_EXT_TOOLS_MESH_READERS_H
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <tools/reader_types.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -14,13 +14,6 @@
 #include <vector>
 
 namespace tools {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-
-/// Whether the whole of `w` is a number, read into `x` as strtod would (+-inf beyond the range
-/// of a double), but locale-free and without a copy.
-bool parse_number(std::string_view w, double& x);
 
 /// An empty string when the PLY header in `is` is well formed and its element counts fit in
 /// `size` bytes (every element takes at least 2), else the reason. The rules were made for

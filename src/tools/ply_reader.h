@@ -4,7 +4,7 @@
 #ifndef CGAL_EXT_TOOLS_PLY_READER_H
 #define CGAL_EXT_TOOLS_PLY_READER_H
 
-#include <tools/mesh_readers.h>
+#include <tools/reader_types.h>
 
 #include <cstddef>
 #include <string>

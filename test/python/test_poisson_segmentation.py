@@ -195,3 +195,20 @@ def test_the_gil_is_released_while_it_computes(torso):
         python_steps += 1
     t.join()
     assert len(result) == 1 and python_steps > 10000
+
+
+def test_a_thread_pool_gives_the_serial_labels(torso):
+    """Eight calls on four threads at once, the GIL released in each: the serial labels."""
+    from concurrent.futures import ThreadPoolExecutor
+
+    meshes = [ps.read(str(torso[0]))]
+    for name in ("elephant.off", "dino.off", "camel.off"):
+        path = os.path.join(SAMPLES, name)
+        if SAMPLES and os.path.exists(path):
+            meshes.append(ps.read(path))
+    serial = [ps.segment(v, f, threads=1) for v, f in meshes]
+    calls = [i % len(meshes) for i in range(8)]
+    with ThreadPoolExecutor(max_workers=4) as pool:
+        results = list(pool.map(lambda i: ps.segment(*meshes[i], threads=2), calls))
+    for i, labels in zip(calls, results):
+        np.testing.assert_array_equal(labels, serial[i])

@@ -7,11 +7,13 @@
 #ifndef CGAL_EXT_SEGMENTATION_EVALUATION_SEGMENTATION_METRICS_H
 #define CGAL_EXT_SEGMENTATION_EVALUATION_SEGMENTATION_METRICS_H
 
-#include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
-
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/Named_function_parameters.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
@@ -74,6 +76,62 @@ struct Contingency
 };
 
 inline double pairs(double n) { return n * (n - 1) / 2; }
+
+// The points by vertex index and the faces as vertex indices by face index, in doubles: what
+// the area and distance measures read.
+struct Evaluated_mesh
+{
+  std::vector<std::array<double, 3>> points;
+  std::vector<std::vector<std::size_t>> faces;
+};
+
+template <typename TriangleMesh, typename NamedParameters>
+Evaluated_mesh read_evaluated_mesh(const TriangleMesh& tm, const NamedParameters& np)
+{
+  using CGAL::parameters::choose_parameter;
+  using CGAL::parameters::get_parameter;
+  using GT = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
+  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
+  const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
+                                    get_const_property_map(CGAL::vertex_point, tm));
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  Evaluated_mesh m;
+  m.points.resize(num_vertices(tm));
+  for(auto v : vertices(tm)) {
+    const std::size_t id = static_cast<std::size_t>(get(vim, v));
+    if(id >= m.points.size()) m.points.resize(id + 1);
+    const auto& p = get(vpm, v);
+    m.points[id] = {{CGAL::to_double(gt.compute_x_3_object()(p)), CGAL::to_double(gt.compute_y_3_object()(p)),
+                     CGAL::to_double(gt.compute_z_3_object()(p))}};
+  }
+  m.faces.resize(num_faces(tm));
+  for(auto f : faces(tm)) {
+    const std::size_t id = static_cast<std::size_t>(get(fim, f));
+    if(id >= m.faces.size()) m.faces.resize(id + 1);
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) m.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
+  }
+  return m;
+}
+
+// Each face's area, its polygon fanned from its first vertex.
+inline std::vector<double> evaluated_face_areas(const Evaluated_mesh& m)
+{
+  std::vector<double> area(m.faces.size(), 0.0);
+  for(std::size_t f = 0; f < m.faces.size(); ++f) {
+    const auto& ids = m.faces[f];
+    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+      std::array<double, 3> u, w;
+      for(int k = 0; k < 3; ++k) {
+        u[k] = m.points[ids[i]][k] - m.points[ids[0]][k];
+        w[k] = m.points[ids[i + 1]][k] - m.points[ids[0]][k];
+      }
+      const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
+      area[f] += 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+    }
+  }
+  return area;
+}
 
 } // namespace internal
 
@@ -140,7 +198,7 @@ inline void consistency_errors(const std::vector<std::size_t>& a, const std::vec
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 std::vector<double> face_areas(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  return internal::face_areas(internal::read_mesh_geometry(tm, np));
+  return internal::evaluated_face_areas(internal::read_evaluated_mesh(tm, np));
 }
 
 /// Cut Discrepancy: the mean, over the vertices on the cuts of each segmentation, of their
@@ -152,7 +210,7 @@ template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::De
 double cut_discrepancy(const TriangleMesh& tm, const std::vector<std::size_t>& a, const std::vector<std::size_t>& b,
                        const NamedParameters& np = CGAL::parameters::default_values())
 {
-  const internal::Mesh_geometry g = internal::read_mesh_geometry(tm, np);
+  const internal::Evaluated_mesh g = internal::read_evaluated_mesh(tm, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::size_t nv = g.points.size();
@@ -217,7 +275,7 @@ double cut_discrepancy(const TriangleMesh& tm, const std::vector<std::size_t>& a
   double total_area = 0;
   std::array<double, 3> centre = {{0, 0, 0}};
   std::vector<std::array<double, 3>> centroid(g.faces.size());
-  const std::vector<double> area = internal::face_areas(g);
+  const std::vector<double> area = internal::evaluated_face_areas(g);
   for(std::size_t f = 0; f < g.faces.size(); ++f) {
     const auto& ids = g.faces[f];
     if(ids.empty()) continue;

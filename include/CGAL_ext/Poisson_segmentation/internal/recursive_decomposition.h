@@ -154,6 +154,40 @@ struct Decomposition_parameters
   Refinement_parameters refinement; ///< of the refinement the crease test makes
 };
 
+/// Why a branch cannot be a part, whatever its cut: its path's w_diff below the exit threshold,
+/// a split with an empty class, or more faces than the largest part fraction allows (the core
+/// is never in it: Geod(f_far, f_core) = Geod(f_far, f_p) + Geod(f_p, f_core)); null if none.
+inline const char* branch_refusal(const Path_split& split, std::size_t path_size, std::size_t branch_size,
+                                  std::size_t component_size, const Decomposition_parameters& p)
+{
+  if(!(split.w_diff >= p.exit_threshold)) return "w_diff below the exit threshold";
+  if(split.high_count == 0 || split.high_count == path_size || branch_size == 0) return "no split along the path";
+  if(branch_size > p.max_part_fraction * component_size) return "the part would exceed the largest part fraction";
+  return nullptr;
+}
+
+/// The earlier part of which `branch` (grown from the far face `far`) is the stump, or 0: a far
+/// face next to an earlier cut whose branch shares at least `ratio` times as much boundary with
+/// that part as with the rest of the main part (`remaining`) is what the part's cut left behind,
+/// not an extremity of its own (not in the paper's strategy). `in_branch` is a zeroed workspace,
+/// zeroed again on return.
+inline int stump_owner(const Dual_graph& d, const std::vector<int>& label, const std::vector<char>& remaining,
+                       const std::vector<std::size_t>& branch, std::size_t far, double ratio,
+                       std::vector<char>& in_branch)
+{
+  const int part = adjacent_part(d, label, far, 2);
+  if(part == 0) return 0;
+  for(std::size_t f : branch) in_branch[f] = 1;
+  double with_part = 0, with_rest = 0;
+  for(std::size_t f : branch)
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+      if(label[g] == part) with_part += e.shared_edge_length;
+      else if(remaining[g] && !in_branch[g]) with_rest += e.shared_edge_length;
+    });
+  for(std::size_t f : branch) in_branch[f] = 0;
+  return with_part < ratio * with_rest ? 0 : part;
+}
+
 /// The radius r in [r_lo, r_hi] whose contour {f : dist(f) < r} is shortest: the least total
 /// length of the edges between it and the rest of `remaining` (the narrowest place, by the
 /// minima rule; the refinement then moves the cut onto the creases nearby). `order` are the
@@ -286,32 +320,12 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     std::sort(branch.begin(), branch.end()); // by face index, as sums over it are rounded in that order
     step.part_faces = branch.size();
 
-    bool accept = split.w_diff >= p.exit_threshold;
-    if(!accept) step.reason = "w_diff below the exit threshold";
-    if(accept && (split.high_count == 0 || split.high_count == path.size() || branch.empty())) {
-      accept = false;
-      step.reason = "no split along the path";
-    }
-    // The core is never in the branch: Geod(f_far, f_core) = Geod(f_far, f_p) + Geod(f_p, f_core).
-    if(accept && branch.size() > p.max_part_fraction * component_size) {
-      accept = false;
-      step.reason = "the part would exceed the largest part fraction";
-    }
-    // A far face next to an earlier cut whose branch shares much of its boundary with that part
-    // is the part's stump (its cut fell short), not an extremity of its own: the branch extends
-    // that part (not in the paper's strategy).
-    int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept ? adjacent_part(d, label, far, 2) : 0;
-    if(stump_of > 0) {
-      for(std::size_t f : branch) in_branch[f] = 1;
-      double with_part = 0, with_rest = 0;
-      for(std::size_t f : branch)
-        d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
-          if(label[g] == stump_of) with_part += e.shared_edge_length;
-          else if(remaining[g] && !in_branch[g]) with_rest += e.shared_edge_length;
-        });
-      for(std::size_t f : branch) in_branch[f] = 0;
-      if(with_part < p.stump_boundary_ratio * with_rest) stump_of = 0;
-    }
+    const char* refusal = branch_refusal(split, path.size(), branch.size(), component_size, p);
+    bool accept = refusal == nullptr;
+    if(!accept) step.reason = refusal;
+    const int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept
+                             ? stump_owner(d, label, remaining, branch, far, p.stump_boundary_ratio, in_branch)
+                             : 0;
     // By the minima rule people cut at concave creases: a cut that the refinement cannot move
     // onto one (through a smooth wall, along a box's convex edges) makes no part, and the search
     // goes on to the next far face (not in the paper's strategy). A stump's extension is not

@@ -1,15 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Colours for drawing results: one per part label, and a heat ramp for the signature.
+// Colours for drawing results, as the tool draws them: one per part label, and a heat ramp for
+// the signature (for a PLY's face colours, say).
 
-#ifndef CGAL_EXT_TOOLS_COLOURS_H
-#define CGAL_EXT_TOOLS_COLOURS_H
+#ifndef CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
+#define CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 
-namespace tools {
+namespace CGAL_ext {
 
 /// A colour per part label that tells neighbouring labels apart (golden-angle hues); label 0,
 /// the main part, is pale. Labels 8 apart would get nearly the same hue, so every other run of 8
@@ -38,6 +39,6 @@ inline std::array<unsigned char, 3> heat_colour(double t)
   return c;
 }
 
-} // namespace tools
+} // namespace CGAL_ext
 
-#endif // CGAL_EXT_TOOLS_COLOURS_H
+#endif // CGAL_EXT_POISSON_SEGMENTATION_COLOURS_H
