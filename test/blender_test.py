@@ -47,20 +47,23 @@ def main():
     check(np.array_equal(index, expected), "a face's material is not its part's")
     print(f"blender_test: {obj.name}: {len(part)} faces, {parts} parts, the tool's labels")
 
-    # The picture: the parts in their materials' colours, Workbench, from the front-right.
+    # The picture: the parts in their materials' colours, Workbench.
     scene = bpy.context.scene
     scene.render.engine = "BLENDER_WORKBENCH"
     scene.display.shading.color_type = "MATERIAL"
     scene.display.shading.light = "STUDIO"
     scene.render.resolution_x, scene.render.resolution_y = 800, 600
     scene.render.film_transparent = True
+    # CGAL's meshes are Y-up: stood up on Blender's Z for the picture (after the comparison).
+    obj.rotation_euler = (np.pi / 2, 0, 0)
+    bpy.context.view_layer.update()
     corners = np.array([obj.matrix_world @ v.co for v in obj.data.vertices])
     centre, size = (corners.min(0) + corners.max(0)) / 2, np.linalg.norm(corners.max(0) - corners.min(0))
     camera = bpy.data.objects.new("camera", bpy.data.cameras.new("camera"))
     scene.collection.objects.link(camera)
     scene.camera = camera
-    direction = np.array([1.0, -1.6, 0.8])
-    camera.location = centre + 1.1 * size * direction / np.linalg.norm(direction)
+    direction = np.array([0.3, 1.0, 0.35])  # its left side, a little from above
+    camera.location = centre + 1.5 * size * direction / np.linalg.norm(direction)
     look = camera.location - __import__("mathutils").Vector(centre)
     camera.rotation_euler = look.to_track_quat("Z", "Y").to_euler()
     scene.render.filepath = picture
@@ -80,7 +83,7 @@ def main():
     try:
         result = bpy.ops.object.poisson_segment()
     except RuntimeError as e:  # an operator's error report is an exception in background mode
-        check("inside the mesh" in str(e), f"not the library's message: {e}")
+        check("encloses no volume" in str(e), f"not the module's message: {e}")
         print(f"blender_test: a plane: {str(e).strip()}")
     else:
         raise AssertionError(f"a plane was segmented: {result}")

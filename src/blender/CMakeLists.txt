@@ -5,6 +5,7 @@ if(NOT TARGET poisson_segmentation_python)
 endif()
 set(addon_dir ${CMAKE_BINARY_DIR}/blender/poisson_segmentation_addon)
 set(addon_zip ${CMAKE_BINARY_DIR}/blender/poisson_segmentation_addon.zip)
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/blender)
 add_custom_command(
   OUTPUT ${addon_zip}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${addon_dir}
