@@ -23,6 +23,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -72,17 +73,18 @@ struct Options
   std::vector<std::string> categories;
   int per_category = 0, skip_per_category = 0, jobs = 1;
   int resolution = CGAL_ext::defaults::voxel_resolution;
-  double exit_threshold = -1, min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
+  std::optional<double> exit_threshold; // unset: the strategy's default
+  double min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
   double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
   bool refine = CGAL_ext::defaults::refine_boundaries, mesh_axes = false;
   bool voxel_maximum = false;
   bool edge_length_weighting = CGAL_ext::defaults::refinement_edge_length_weighting, last_high = false;
   std::string core; // empty: the strategy's default
   double stump_ratio = CGAL_ext::defaults::stump_boundary_ratio;
-  int depth = 0; // 0: the strategy's default
+  std::optional<int> depth; // unset: the strategy's default
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
-  int grids = 0; // 0: the strategy's default
+  std::optional<int> grids; // unset: the strategy's default
   double cut_window = CGAL_ext::defaults::cut_window;
   double concave_share = CGAL_ext::defaults::concave_cut_share;
 };
@@ -144,27 +146,29 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
     const auto strategy = method == "paper" ? CGAL_ext::Decomposition_strategy::PAPER
                                             : CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
-    const CGAL_ext::Core_face_selection core =
-        o.core == "max-signature"   ? CGAL_ext::Core_face_selection::MAX_SIGNATURE
-        : o.core == "deepest-voxel" ? CGAL_ext::Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-                                    : CGAL_ext::defaults::core_face_selection_for(strategy);
+    // Unset optionals: the library's defaults, the strategy's where they depend on it.
+    const std::optional<CGAL_ext::Core_face_selection> core =
+        o.core == "max-signature"   ? std::optional(CGAL_ext::Core_face_selection::MAX_SIGNATURE)
+        : o.core == "deepest-voxel" ? std::optional(CGAL_ext::Core_face_selection::NEAREST_TO_DEEPEST_VOXEL)
+                                    : std::nullopt;
+    const auto unless = [](bool flag) { return flag ? std::optional<bool>(false) : std::nullopt; };
     CGAL_ext::poisson_segmentation(
         in.mesh, label_map,
         P::voxel_resolution(o.resolution) |
-            P::experimental::principal_frame(!o.mesh_axes && CGAL_ext::defaults::principal_frame_for(strategy)) |
-            P::experimental::interpolated_signature(!o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(strategy)) |
+            P::experimental::principal_frame(unless(o.mesh_axes)) |
+            P::experimental::interpolated_signature(unless(o.voxel_maximum)) |
             P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                         : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
             P::decomposition_strategy(strategy) |
-            P::exit_threshold(o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(strategy)) |
+            P::exit_threshold(o.exit_threshold) |
             P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
             P::experimental::max_part_fraction(o.max_part_fraction) | P::experimental::refinement_edge_length_weighting(o.edge_length_weighting) |
             P::experimental::core_face_selection(core) |
             P::experimental::stump_boundary_ratio(o.stump_ratio) |
-            P::max_depth(o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(strategy)) |
+            P::max_depth(o.depth) |
             P::experimental::part_exit_threshold(o.part_exit_threshold) | P::experimental::core_region_slack(o.core_region_slack) |
             P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
-            P::consensus_grids(o.grids > 0 ? o.grids : CGAL_ext::defaults::consensus_grids_for(strategy)) |
+            P::consensus_grids(o.grids) |
             P::experimental::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);

@@ -19,6 +19,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -27,6 +28,14 @@ using namespace test_support;
 namespace P = CGAL_ext::parameters;
 
 namespace {
+
+// The dual graph as the engine builds it for the named parameters `np`.
+template <typename NamedParameters>
+CGAL_ext::internal::Dual_graph dual_graph_for(const Mesh& m, const CGAL_ext::internal::Mesh_geometry& geometry,
+                                              const NamedParameters& np)
+{
+  return CGAL_ext::internal::build_dual_graph(m, geometry, np, CGAL_ext::internal::read_segmentation_settings(np).dual_graph);
+}
 
 std::vector<std::size_t> known_labels(const tools::Triangle_soup& soup)
 {
@@ -362,8 +371,8 @@ TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
   // refined by stage 5's `refine_part_boundary` and scanned face by face must give the same share.
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   const Mesh m = to_mesh(soup);
-  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values());
-  const auto dual = CGAL_ext::internal::build_dual_graph(m, r.geometry, CGAL::parameters::default_values());
+  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values(), CGAL_ext::internal::read_signature_settings(CGAL::parameters::default_values()));
+  const auto dual = dual_graph_for(m, r.geometry, CGAL::parameters::default_values());
   const std::size_t n = dual.number_of_faces();
   // Limb 1 already a part; judged: the first half of limb 2's faces by index (an arbitrary
   // piece, not a clean cut) and the whole of limb 3.
@@ -466,7 +475,7 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   };
   auto dual_of = [&](const Mesh& mesh) {
     const auto geometry = geometry_of(mesh);
-    return std::make_pair(CGAL_ext::internal::build_dual_graph(mesh, geometry, CGAL::parameters::default_values()),
+    return std::make_pair(dual_graph_for(mesh, geometry, CGAL::parameters::default_values()),
                           CGAL_ext::internal::path_length_unit(geometry));
   };
   const auto a = dual_of(m), b = dual_of(turned);
@@ -495,8 +504,8 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     });
   EXPECT_GT(edges, 2 * n);
   // Without it (and with the paper's strategy), the mesh's own centroids.
-  for(const auto& raw : {CGAL_ext::internal::build_dual_graph(m, geometry, P::experimental::denoised_geodesics(false)),
-                         CGAL_ext::internal::build_dual_graph(m, geometry,
+  for(const auto& raw : {dual_graph_for(m, geometry, P::experimental::denoised_geodesics(false)),
+                         dual_graph_for(m, geometry,
                                                               P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER))})
     for(std::size_t f = 0; f < n; f += 7)
       raw.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
@@ -535,7 +544,7 @@ TEST(Segmentation, GeodesicsAfterACutAreThoseOfAFullSearch)
   Mesh m;
   REQUIRE_SAMPLE_MESH("elephant.off", m);
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-  const auto d = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const auto d = dual_graph_for(m, geometry, CGAL::parameters::default_values());
   const std::size_t n = d.number_of_faces();
   const std::vector<std::size_t> sources = {n / 2, n / 2 + 1};
   std::vector<char> allowed(n, 1);
@@ -626,7 +635,7 @@ TEST(Segmentation, DenoisedGeodesicsHardlyMoveUnderVertexNoise)
   }
   auto distances = [](const Mesh& mesh, bool denoised) {
     const auto geometry = CGAL_ext::internal::read_mesh_geometry(mesh, CGAL::parameters::default_values());
-    const auto d = CGAL_ext::internal::build_dual_graph(mesh, geometry, P::experimental::denoised_geodesics(denoised));
+    const auto d = dual_graph_for(mesh, geometry, P::experimental::denoised_geodesics(denoised));
     CGAL_ext::internal::Geodesic_search search(d);
     search.run({0}, std::vector<char>(d.number_of_faces(), 1));
     std::vector<double> lengths = search.distances(); // in units of each mesh's own diagonal
@@ -672,6 +681,31 @@ TEST(Segmentation, TheRefinementCostIsTheLesserOfTheMeshsAndTheDenoisedSurfaces)
   EXPECT_FALSE(read_segmentation_settings(paper).refinement.denoised_creases);
   EXPECT_TRUE(read_segmentation_settings(paper | P::experimental::refinement_denoised_creases(true)).refinement.denoised_creases);
   EXPECT_FALSE(read_segmentation_settings(P::experimental::refinement_denoised_creases(false)).refinement.denoised_creases);
+}
+
+TEST(Segmentation, AnEmptyOptionalIsTheDefaultAndTheStatisticsSayWhatWasUsed)
+{
+  using CGAL_ext::internal::read_segmentation_settings;
+  namespace D = CGAL_ext::defaults;
+  const auto paper = P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER);
+  const std::optional<double> unset;
+  const auto s = read_segmentation_settings(P::exit_threshold(unset) | P::max_depth(std::optional<int>()) | paper |
+                                            P::experimental::principal_frame(std::optional<bool>()));
+  EXPECT_EQ(s.decomposition.exit_threshold, D::exit_threshold_for(CGAL_ext::Decomposition_strategy::PAPER));
+  EXPECT_EQ(s.max_depth, D::max_depth_for(CGAL_ext::Decomposition_strategy::PAPER));
+  EXPECT_EQ(s.signature.in_principal_frame, D::principal_frame_for(CGAL_ext::Decomposition_strategy::PAPER));
+  EXPECT_EQ(read_segmentation_settings(P::exit_threshold(std::optional<double>(0.3))).decomposition.exit_threshold, 0.3);
+  EXPECT_THROW(read_segmentation_settings(P::exit_threshold(std::optional<double>(1.5))), CGAL_ext::Invalid_input_error);
+
+  Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(3), 0.08));
+  auto label = m.add_property_map<Mesh::Face_index, std::size_t>("f:label", 0).first;
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  CGAL_ext::poisson_segmentation(m, label, P::exit_threshold(unset) | P::consensus_grids(1) | P::segmentation_statistics(&stats));
+  EXPECT_EQ(stats.exit_threshold, D::exit_threshold);
+  EXPECT_EQ(stats.max_depth, D::max_depth);
+  EXPECT_EQ(stats.signature.principal_frame, D::principal_frame);
+  EXPECT_EQ(stats.signature.interpolated_signature, D::interpolated_signature);
+  EXPECT_EQ(stats.signature.surface_boundary, D::surface_boundary);
 }
 
 TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)
@@ -764,7 +798,7 @@ TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
     const auto coarse = segment(m, P::refine_boundaries(false));
     const auto refined = segment(m);
     const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-    const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+    const auto dual = dual_graph_for(m, geometry, CGAL::parameters::default_values());
     const auto before = boundary_measure(dual, coarse), after = boundary_measure(dual, refined);
     EXPECT_GT(after.second, before.second + 0.01); // more concave on average
     EXPECT_LE(after.first, before.first);          // and not longer
@@ -777,7 +811,7 @@ TEST(Segmentation, TheCutIsTheShortestContourInItsWindow)
   // from scratch, every one in the narrow windows, 150 spread over each wide one.
   const Mesh m = to_mesh(tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4)));
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
-  const auto dual = CGAL_ext::internal::build_dual_graph(m, geometry, CGAL::parameters::default_values());
+  const auto dual = dual_graph_for(m, geometry, CGAL::parameters::default_values());
   const std::size_t n = dual.number_of_faces();
   const std::vector<char> remaining(n, 1);
   CGAL_ext::internal::Geodesic_search search(dual);
@@ -879,10 +913,10 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
   // faces are set to 0 by hand and the stages run on that signature.
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   Mesh m = to_mesh(soup);
-  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values());
+  const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values(), CGAL_ext::internal::read_signature_settings(CGAL::parameters::default_values()));
   std::vector<double> signature;
   for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : r.face_signature[f.idx()]);
-  const auto dual = CGAL_ext::internal::build_dual_graph(m, r.geometry, CGAL::parameters::default_values());
+  const auto dual = dual_graph_for(m, r.geometry, CGAL::parameters::default_values());
   const std::vector<char> all(signature.size(), 1);
   std::vector<int> label;
   CGAL_ext::internal::Decomposition_parameters p;

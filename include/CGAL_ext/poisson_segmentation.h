@@ -215,11 +215,14 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   if(consensus) {
     label = internal::consensus_segmentation(tm, settings, np, stats, log, hierarchy, r);
   } else {
-    r = internal::compute_poisson_signature(tm, np);
+    r = internal::compute_poisson_signature(tm, np, settings.signature);
     stats.signature = r.statistics;
     label = internal::segment_components(tm, r, settings, np, stats, log, hierarchy);
-    stats.consensus_resolution = internal::requested_resolution(np);
+    stats.consensus_resolution = settings.signature.resolution;
   }
+
+  stats.max_depth = settings.max_depth;
+  stats.exit_threshold = settings.decomposition.exit_threshold;
 
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   for(auto f : faces(tm)) put(labels, f, static_cast<Label>(label[static_cast<std::size_t>(get(fim, f))]));

@@ -129,7 +129,7 @@ void poisson_shape_signature(const TriangleMesh& tm, FaceSignatureMap signature,
                              const NamedParameters& np = CGAL::parameters::default_values())
 {
   using CGAL::parameters::get_parameter;
-  const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np);
+  const internal::Poisson_signature_result r = internal::compute_poisson_signature(tm, np, internal::read_signature_settings(np));
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const double unit = r.to_mesh_units();
   for(auto f : faces(tm)) put(signature, f, unit * r.face_signature[static_cast<std::size_t>(get(fim, f))]);

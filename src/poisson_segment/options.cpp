@@ -275,36 +275,6 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-bool principal_frame(const Options& o)
-{
-  return !o.mesh_axes && CGAL_ext::defaults::principal_frame_for(o.strategy);
-}
-
-bool interpolated_signature(const Options& o)
-{
-  return !o.voxel_maximum && CGAL_ext::defaults::interpolated_signature_for(o.strategy);
-}
-
-bool surface_boundary(const Options& o)
-{
-  return o.surface_boundary || CGAL_ext::defaults::surface_boundary_for(o.strategy);
-}
-
-double exit_threshold(const Options& o)
-{
-  return o.exit_threshold >= 0 ? o.exit_threshold : CGAL_ext::defaults::exit_threshold_for(o.strategy);
-}
-
-int max_depth(const Options& o)
-{
-  return o.depth > 0 ? o.depth : CGAL_ext::defaults::max_depth_for(o.strategy);
-}
-
-int consensus_grids(const Options& o)
-{
-  return o.grids > 0 ? o.grids : CGAL_ext::defaults::consensus_grids_for(o.strategy);
-}
-
 std::string message_with_flag(const std::exception& e)
 {
   // The library names its named parameters; the tool knows which of its flags sets each.

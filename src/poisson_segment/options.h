@@ -7,6 +7,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -40,9 +41,9 @@ struct Options
   std::string method = "poisson";
   CGAL_ext::Decomposition_strategy strategy = CGAL_ext::defaults::decomposition_strategy;
   std::string strategy_name = "all-branches";
-  double exit_threshold = -1; // the strategy's default (`defaults::exit_threshold_for`)
-  int depth = 0;              // the strategy's default (`defaults::max_depth_for`)
-  int grids = 0;              // the strategy's default (`defaults::consensus_grids_for`)
+  // Unset: the library's default (for these, the strategy's).
+  std::optional<double> exit_threshold;
+  std::optional<int> depth, grids;
   double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
   double core_region_slack = CGAL_ext::defaults::core_region_slack;
   double cut_window = CGAL_ext::defaults::cut_window;
@@ -71,23 +72,12 @@ struct Options
 /// Parses the command line; throws `Usage_error`. `--help` prints the usage and exits.
 Options parse(int argc, char** argv);
 
-/// Whether the grid lies in the shape's principal frame: the strategy's default, unless --mesh-axes.
-bool principal_frame(const Options& o);
-
-/// Whether the signature interpolates U: the strategy's default, unless --voxel-maximum.
-bool interpolated_signature(const Options& o);
-
-/// Whether U = 0 holds on the surface: --surface-boundary, or the strategy's default.
-bool surface_boundary(const Options& o);
-
-/// The exit threshold in force: the option, or the strategy's default.
-double exit_threshold(const Options& o);
-
-/// The depth of the hierarchy in force: --depth, or the strategy's default.
-int max_depth(const Options& o);
-
-/// The grids that vote: --grids, or the strategy's default.
-int consensus_grids(const Options& o);
+/// A flag that only turns a default off (or on): set to its value when given, else unset, so
+/// that the library applies the strategy's default.
+inline std::optional<bool> flag_if(bool given, bool value)
+{
+  return given ? std::optional<bool>(value) : std::nullopt;
+}
 
 /// An error's message, with the flag that changes the outcome where the library names a
 /// named parameter (`Invalid_input_error::parameter()`).

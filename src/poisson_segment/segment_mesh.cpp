@@ -32,10 +32,12 @@ Mesh_result segment_mesh(const Options& o)
   namespace P = CGAL_ext::parameters;
   const auto signature_np = P::voxel_resolution(o.resolution) | P::experimental::voxelizer(o.voxelizer) | P::experimental::poisson_solver(o.solver) |
                             P::experimental::solver_tolerance(o.tolerance) | P::experimental::signature_ring(o.ring) |
-                            P::experimental::principal_frame(principal_frame(o)) | P::experimental::interpolated_signature(interpolated_signature(o)) |
-                            P::experimental::surface_boundary(surface_boundary(o)) |
+                            P::experimental::principal_frame(flag_if(o.mesh_axes, false)) |
+                            P::experimental::interpolated_signature(flag_if(o.voxel_maximum, false)) |
+                            P::experimental::surface_boundary(flag_if(o.surface_boundary, true)) |
                             P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose) |
-                            P::threads(o.threads < 0 ? CGAL_ext::defaults::threads : o.threads);
+                            P::threads(o.threads < 0 ? std::nullopt : std::optional<int>(o.threads)) |
+                            P::decomposition_strategy(o.strategy); // the signature's defaults follow it
 
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
@@ -55,10 +57,10 @@ Mesh_result segment_mesh(const Options& o)
           signature_np |
               P::segmentation_method(o.method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
                                                             : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
-              P::decomposition_strategy(o.strategy) | P::exit_threshold(exit_threshold(o)) |
+              P::decomposition_strategy(o.strategy) | P::exit_threshold(o.exit_threshold) |
               P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
-              P::max_depth(max_depth(o)) | P::experimental::part_exit_threshold(o.part_exit_threshold) |
-              P::experimental::core_region_slack(o.core_region_slack) | P::consensus_grids(consensus_grids(o)) |
+              P::max_depth(o.depth) | P::experimental::part_exit_threshold(o.part_exit_threshold) |
+              P::experimental::core_region_slack(o.core_region_slack) | P::consensus_grids(o.grids) |
               P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
               P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats) |
               P::signature_map(signature_map));

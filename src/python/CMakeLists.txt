@@ -42,11 +42,21 @@ set(CGAL_EXT_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING "Install fo
 
 set_target_properties(CGAL_ext_tools PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # NO_EXTRAS: no link-time optimization (a minute of serial linking for nothing measurable)
+# The package build/python/poisson_segmentation: its Python files and the compiled _native.
 pybind11_add_module(poisson_segmentation_python MODULE NO_EXTRAS poisson_segmentation_module.cpp)
-set_target_properties(poisson_segmentation_python PROPERTIES OUTPUT_NAME poisson_segmentation
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+set(package_dir ${CMAKE_BINARY_DIR}/python/poisson_segmentation)
+set_target_properties(poisson_segmentation_python PROPERTIES OUTPUT_NAME _native LIBRARY_OUTPUT_DIRECTORY ${package_dir})
 target_link_libraries(poisson_segmentation_python PRIVATE CGAL_ext_tools)
 target_compile_definitions(poisson_segmentation_python PRIVATE CGAL_EXT_VERSION_STRING="${PROJECT_VERSION}")
-install(TARGETS poisson_segmentation_python LIBRARY DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR} COMPONENT python)
+set(CGAL_EXT_PYTHON_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/poisson_segmentation/__init__.py
+                            ${CMAKE_CURRENT_SOURCE_DIR}/poisson_segmentation/batch.py
+    CACHE INTERNAL "the package's Python files")
+foreach(file ${CGAL_EXT_PYTHON_SOURCES})
+  get_filename_component(name ${file} NAME)
+  configure_file(${file} ${package_dir}/${name} COPYONLY)
+endforeach()
+install(TARGETS poisson_segmentation_python LIBRARY DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR}/poisson_segmentation
+        COMPONENT python)
+install(FILES ${CGAL_EXT_PYTHON_SOURCES} DESTINATION ${CGAL_EXT_PYTHON_INSTALL_DIR}/poisson_segmentation COMPONENT python)
 set(CGAL_EXT_PYTHON_EXECUTABLE "${Python_EXECUTABLE}" CACHE INTERNAL "the interpreter the module is built for")
 set(CGAL_EXT_PYTHON_VERSION_MINOR "${Python_VERSION_MINOR}" CACHE INTERNAL "its minor version (the package's dependency)")

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The Python module `poisson_segmentation`: NumPy arrays in, NumPy arrays out, the library's
-// named parameters as keyword arguments. The arrays go through the tool's own input pipeline
+// The compiled part of the Python package `poisson_segmentation` (`poisson_segmentation._native`):
+// NumPy arrays in, NumPy arrays out, the library's named parameters as keyword arguments. The arrays go through the tool's own input pipeline
 // (checks, repairs, triangulation, the way back to the input faces), so labels equal the
 // tool's on the same mesh.
 
@@ -74,8 +74,6 @@ CGAL_ext::Decomposition_strategy strategy(const Parameters& p)
 auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_statistics* statistics)
 {
   namespace P = CGAL_ext::parameters;
-  namespace D = CGAL_ext::defaults;
-  const CGAL_ext::Decomposition_strategy s = strategy(p);
   return P::voxel_resolution(p.voxel_resolution) |
          P::experimental::voxelizer(choice<CGAL_ext::Voxelizer>("voxelizer", p.voxelizer,
                                                   {{"aabb", CGAL_ext::Voxelizer::AABB_RAY_PARITY},
@@ -86,11 +84,11 @@ auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_stati
                                                              {"cg", CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT},
                                                              {"cholesky", CGAL_ext::Poisson_solver::CHOLESKY}})) |
          P::experimental::solver_tolerance(p.solver_tolerance) | P::experimental::signature_ring(p.signature_ring) |
-         P::experimental::principal_frame(p.principal_frame.value_or(D::principal_frame_for(s))) |
-         P::experimental::interpolated_signature(p.interpolated_signature.value_or(D::interpolated_signature_for(s))) |
-         P::experimental::surface_boundary(p.surface_boundary.value_or(D::surface_boundary_for(s))) |
-         P::close_holes(p.close_holes) | P::memory_limit(p.memory_limit.value_or(D::memory_limit())) |
-         P::threads(p.threads) | P::verbose(p.verbose) | P::statistics(statistics);
+         P::experimental::principal_frame(p.principal_frame) |
+         P::experimental::interpolated_signature(p.interpolated_signature) |
+         P::experimental::surface_boundary(p.surface_boundary) | P::close_holes(p.close_holes) |
+         P::memory_limit(p.memory_limit) | P::threads(p.threads) | P::verbose(p.verbose) |
+         P::decomposition_strategy(strategy(p)) | P::statistics(statistics); // unset optionals: the strategy's defaults
 }
 
 // Vertices (n, 3) of any real type and faces (m, 3) of any integer type, or a sequence of
@@ -184,7 +182,6 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
 {
   namespace P = CGAL_ext::parameters;
   tools::Input_mesh in = input_mesh(vertices, faces);
-  const CGAL_ext::Decomposition_strategy s = strategy(p);
   const CGAL_ext::Segmentation_method method = choice<CGAL_ext::Segmentation_method>(
       "segmentation_method", p.segmentation_method,
       {{"recursive_poisson", CGAL_ext::Segmentation_method::RECURSIVE_POISSON},
@@ -199,10 +196,8 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:label", 0).first;
     CGAL_ext::poisson_segmentation(
         in.mesh, label_map,
-        signature_parameters(p, &statistics.signature) | P::segmentation_method(method) | P::decomposition_strategy(s) |
-            P::exit_threshold(p.exit_threshold.value_or(CGAL_ext::defaults::exit_threshold_for(s))) |
-            P::max_depth(p.max_depth.value_or(CGAL_ext::defaults::max_depth_for(s))) |
-            P::consensus_grids(p.consensus_grids.value_or(CGAL_ext::defaults::consensus_grids_for(s))) |
+        signature_parameters(p, &statistics.signature) | P::segmentation_method(method) |
+            P::exit_threshold(p.exit_threshold) | P::max_depth(p.max_depth) | P::consensus_grids(p.consensus_grids) |
             P::experimental::part_exit_threshold(p.part_exit_threshold) | P::experimental::core_region_slack(p.core_region_slack) |
             P::experimental::cut_window(p.cut_window) | P::experimental::concave_cut_share(p.concave_cut_share) |
             P::experimental::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
@@ -351,7 +346,7 @@ Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
 
 } // namespace
 
-PYBIND11_MODULE(poisson_segmentation, m)
+PYBIND11_MODULE(_native, m)
 {
   m.doc() = "3D mesh segmentation by the Poisson equation (Pan, Chen and Liu 2009), from the CGAL_ext package.";
   // The library's documented errors, and the readers' and repairs', as ValueError.

@@ -27,6 +27,9 @@ struct Poisson_signature_statistics
   std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
   double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
   unsigned threads = 1;                ///< threads the voxelization and the signature ran on
+  bool principal_frame = false;        ///< the grid lay in the shape's principal frame (`principal_frame`)
+  bool interpolated_signature = false; ///< the signature interpolated U (`interpolated_signature`)
+  bool surface_boundary = false;       ///< U = 0 on the surface (`surface_boundary`)
 };
 
 /// One pass of the decomposition loop (paper Table 1), for logs and the examples.
@@ -81,6 +84,8 @@ struct Poisson_segmentation_statistics
   std::vector<std::size_t> main_part_labels;   ///< the main part's label, per component (largest first)
   std::size_t decomposition_steps = 0;         ///< passes of the decomposition loop, all components
   std::vector<Refinement_report> refinements;  ///< one per refined part, at every level
+  int max_depth = 0;                           ///< the depth asked for (`max_depth`, the strategy's by default)
+  double exit_threshold = 0;                   ///< the first level's threshold (`exit_threshold`, likewise)
   int levels = 0;                              ///< the deepest level with a part
   double seconds_dual_graph = 0;               ///< building the dual graph
   double seconds_decomposition = 0;            ///< the coarse decomposition, all components

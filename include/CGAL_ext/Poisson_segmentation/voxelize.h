@@ -6,6 +6,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/Voxel_grid.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/internal/voxelizers.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
@@ -56,15 +57,10 @@ void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, Voxel_grid& grid,
 template <typename TriangleMesh, typename NamedParameters = CGAL::parameters::Default_named_parameters>
 Voxel_grid voxelize(const TriangleMesh& tm, const NamedParameters& np = CGAL::parameters::default_values())
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const int resolution = choose_parameter(get_parameter(np, internal_np::voxel_resolution), defaults::voxel_resolution);
-  const Voxelizer method = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
-  const double max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
-
+  const internal::Signature_settings s = internal::read_signature_settings(np);
   const internal::Mesh_geometry geometry = internal::read_mesh_geometry(tm, np);
-  Voxel_grid grid(geometry.lo, geometry.hi, resolution, max_voxels);
-  internal::voxelize_with(method, tm, geometry, grid, np);
+  Voxel_grid grid(geometry.lo, geometry.hi, s.resolution, s.max_voxels);
+  internal::voxelize_with(s.voxelizer, tm, geometry, grid, np);
   return grid;
 }
 

@@ -6,6 +6,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_BOUNDARY_REFINEMENT_H
 
 #include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/statistics.h>
 
@@ -22,20 +23,6 @@
 namespace CGAL_ext {
 namespace internal {
 
-/// Parameters of the boundary refinement.
-struct Refinement_parameters
-{
-  /// Half-width TH of the search band around a part's boundary, as a multiple of the square
-  /// root of the part's area; clamped on each side to half the deepest face of that side.
-  double band = defaults::refinement_band;
-  /// eta of Eq. 14 for convex edges (concave edges have 1): cuts prefer concave creases.
-  double convex_weight = defaults::refinement_convex_weight;
-  /// Multiply each capacity by the shared edge's length relative to the band's mean edge length,
-  /// so that the cut's cost is its length too.
-  bool weight_by_edge_length = defaults::refinement_edge_length_weighting;
-  /// An edge's cost is the lesser of the mesh's and the denoised surface's (`Dual_edge`).
-  bool denoised_creases = defaults::refinement_denoised_creases;
-};
 
 // cost(i, j) = eta (1 - cos alpha_ij), eta = 1 on concave and `convex_weight` on convex edges.
 // With `denoised`, the lesser of that cost on the mesh and on the denoised surface: noise folds

@@ -145,7 +145,7 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
                                         std::vector<Decomposition_step>* log, std::vector<Segmented_part>* hierarchy,
                                         Poisson_signature_result& main)
 {
-  const Signature_settings signature_settings = read_signature_settings(np);
+  const Signature_settings& signature_settings = settings.signature;
   const std::vector<int> resolutions = consensus_resolutions(signature_settings.resolution, settings.consensus_grids);
   std::vector<Grid_segmentation> grids(resolutions.size());
   // The grids vote on their labels at the strategy's default depth, whatever the depth asked
@@ -163,7 +163,7 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
   // and so its dual graph are the same for all of them.
   const Mesh_geometry geometry = signature_geometry(tm, np, signature_settings);
   const double seconds_geometry = seconds_since(start);
-  const Dual_graph dual = build_dual_graph(tm, geometry, np, signature_settings.threads);
+  const Dual_graph dual = build_dual_graph(tm, geometry, np, settings.dual_graph);
   const double seconds_dual_graph = seconds_since(start) - seconds_geometry;
   // One grid per thread, each thread taking the next as it finishes one (the signature and the
   // decomposition are sequential), the finest first so that the threads end together. The

@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/memory_estimate.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <CGAL/boost/graph/helpers.h>
@@ -158,21 +159,22 @@ inline double path_length_unit(const Mesh_geometry& g)
   return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(diagonal, -26) : 1.0;
 }
 
-/// Builds the dual graph of `tm` from its geometry (read with the same named parameters).
+/// Builds the dual graph of `tm` from its geometry (read with the same named parameters, which
+/// give CGAL's index maps).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented. The
 /// centroids, normals and areas are the mesh's own; with `denoised_geodesics` the lengths are
 /// the denoised surface's.
 template <typename TriangleMesh, typename NamedParameters>
 Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np,
-                            unsigned threads = 1)
+                            const Dual_graph_settings& settings)
 {
+  const unsigned threads = settings.threads;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const std::size_t n = geometry.faces.size();
   check_memory(estimated_dual_graph_bytes(static_cast<double>(n), static_cast<double>(geometry.points.size())),
-               CGAL::parameters::choose_parameter(CGAL::parameters::get_parameter(np, internal_np::memory_limit),
-                                                  defaults::memory_limit()),
+               settings.memory_limit,
                "the dual graph of " + std::to_string(n) + " faces", "raise memory_limit");
 
   Dual_graph d;
@@ -258,12 +260,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   props.resize(offset[ranges]);
   const double length_unit = path_length_unit(geometry);
   d.length_unit = length_unit;
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  const bool denoised_lengths = choose_parameter(
-      get_parameter(np, internal_np::denoised_geodesics),
-      defaults::denoised_geodesics_for(choose_parameter(get_parameter(np, internal_np::decomposition_strategy),
-                                                        defaults::decomposition_strategy)));
+  const bool denoised_lengths = settings.denoised_geodesics;
   for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {

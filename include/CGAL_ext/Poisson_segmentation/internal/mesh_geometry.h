@@ -4,6 +4,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_GEOMETRY_H
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_GEOMETRY_H
 
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/border.h>
@@ -166,14 +167,8 @@ void close_holes(const TriangleMesh& tm, const VertexIndexMap& vim, Mesh_geometr
 template <typename TriangleMesh, typename NamedParameters>
 Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& np)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  using GT = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  using VPM = typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
-
-  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tm));
+  const auto gt = geom_traits_of<TriangleMesh>(np);
+  const auto vpm = vertex_point_map_of(tm, np);
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
   const auto x = gt.compute_x_3_object();

@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/boundary_refinement.h>
 #include <CGAL_ext/Poisson_segmentation/internal/core_face.h>
 #include <CGAL_ext/Poisson_segmentation/internal/dual_graph.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/statistics.h>
 
@@ -131,28 +132,6 @@ inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std
   return best;
 }
 
-/// Parameters of the recursive decomposition.
-struct Decomposition_parameters
-{
-  Decomposition_strategy strategy = defaults::decomposition_strategy;
-  double exit_threshold = defaults::exit_threshold;       ///< a branch is cut when w_diff >= this
-  double max_part_fraction = defaults::max_part_fraction; ///< no part may take more of the component's faces
-  Peak_face_rule peak_rule = defaults::peak_face_rule;
-  /// A branch is a stump of an earlier part when its boundary with that part is at least this
-  /// fraction of its boundary with the rest of the main part.
-  double stump_boundary_ratio = defaults::stump_boundary_ratio;
-  /// The core face; the default (the number of faces or more) is the paper's Eq. 10.
-  std::size_t core_face = std::numeric_limits<std::size_t>::max();
-  /// More faces from which geodesic distances are measured, with the core face (the core region).
-  std::vector<std::size_t> core_region;
-  /// The cut may move from the peak face's contour (geodesic distance r_p from f_far) to the
-  /// shortest contour of radius within [r_p (1 - w), r_p (1 + w)] (`ALL_BRANCHES` only).
-  double cut_window = defaults::cut_window;
-  /// A cut is kept only when, refined against the main part, at least this share of its
-  /// boundary lies on concave creases (`ALL_BRANCHES` only; 0: no test).
-  double min_concave_share = defaults::concave_cut_share;
-  Refinement_parameters refinement; ///< of the refinement the crease test makes
-};
 
 /// Why a branch cannot be a part, whatever its cut: its path's w_diff below the exit threshold,
 /// a split with an empty class, or more faces than the largest part fraction allows (the core

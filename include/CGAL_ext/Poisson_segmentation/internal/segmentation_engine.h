@@ -13,6 +13,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/part_hierarchy.h>
 #include <CGAL_ext/Poisson_segmentation/internal/recursive_decomposition.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 #include <CGAL_ext/Poisson_segmentation/statistics.h>
@@ -32,93 +33,7 @@
 namespace CGAL_ext {
 namespace internal {
 
-// The segmentation's named parameters, with their defaults (some depend on the strategy).
-struct Segmentation_settings
-{
-  Segmentation_method method = defaults::segmentation_method;
-  Decomposition_parameters decomposition;
-  Core_face_selection core_selection = defaults::core_face_selection;
-  double min_part_size = defaults::min_part_size;
-  int max_depth = defaults::max_depth;
-  double core_region_slack = defaults::core_region_slack;
-  double part_exit_threshold = defaults::part_exit_threshold;
-  bool refine = defaults::refine_boundaries;
-  Refinement_parameters refinement;
-  int ring = defaults::signature_ring;
-  double gorelick_fraction = defaults::gorelick_fraction;
-  int consensus_grids = defaults::consensus_grids;
-  bool verbose = defaults::verbose;
-};
 
-// Throws `Invalid_input_error` for values out of range.
-template <typename NamedParameters>
-Segmentation_settings read_segmentation_settings(const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  Segmentation_settings s;
-  s.method = choose_parameter(get_parameter(np, internal_np::segmentation_method), defaults::segmentation_method);
-  Decomposition_parameters& dp = s.decomposition;
-  dp.strategy = choose_parameter(get_parameter(np, internal_np::decomposition_strategy), defaults::decomposition_strategy);
-  dp.exit_threshold =
-      choose_parameter(get_parameter(np, internal_np::exit_threshold), defaults::exit_threshold_for(dp.strategy));
-  dp.peak_rule = choose_parameter(get_parameter(np, internal_np::peak_face_rule), defaults::peak_face_rule);
-  dp.stump_boundary_ratio =
-      choose_parameter(get_parameter(np, internal_np::stump_boundary_ratio), defaults::stump_boundary_ratio);
-  dp.max_part_fraction = choose_parameter(get_parameter(np, internal_np::max_part_fraction), defaults::max_part_fraction);
-  dp.cut_window = choose_parameter(get_parameter(np, internal_np::cut_window), defaults::cut_window);
-  dp.min_concave_share =
-      choose_parameter(get_parameter(np, internal_np::concave_cut_share), defaults::concave_cut_share);
-  s.min_part_size = choose_parameter(get_parameter(np, internal_np::min_part_size), defaults::min_part_size);
-  s.max_depth = choose_parameter(get_parameter(np, internal_np::max_depth), defaults::max_depth_for(dp.strategy));
-  s.part_exit_threshold =
-      choose_parameter(get_parameter(np, internal_np::part_exit_threshold), defaults::part_exit_threshold);
-  s.core_region_slack = choose_parameter(get_parameter(np, internal_np::core_region_slack), defaults::core_region_slack);
-  s.refine = choose_parameter(get_parameter(np, internal_np::refine_boundaries), defaults::refine_boundaries);
-  Refinement_parameters& rp = s.refinement;
-  rp.band = choose_parameter(get_parameter(np, internal_np::refinement_band), defaults::refinement_band);
-  rp.convex_weight =
-      choose_parameter(get_parameter(np, internal_np::refinement_convex_weight), defaults::refinement_convex_weight);
-  rp.weight_by_edge_length = choose_parameter(get_parameter(np, internal_np::refinement_edge_length_weighting),
-                                              defaults::refinement_edge_length_weighting);
-  rp.denoised_creases = choose_parameter(get_parameter(np, internal_np::refinement_denoised_creases),
-                                         defaults::refinement_denoised_creases_for(dp.strategy));
-  dp.refinement = rp; // the crease test refines each cut it judges
-  s.core_selection = choose_parameter(get_parameter(np, internal_np::core_face_selection),
-                                      defaults::core_face_selection_for(dp.strategy));
-  s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
-  s.gorelick_fraction = choose_parameter(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
-  s.consensus_grids =
-      choose_parameter(get_parameter(np, internal_np::consensus_grids), defaults::consensus_grids_for(dp.strategy));
-  s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
-
-  if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
-    throw Invalid_input_error("the exit threshold must be in [0, 1]", "exit_threshold");
-  if(!(s.part_exit_threshold >= 0 && s.part_exit_threshold <= 1))
-    throw Invalid_input_error("the parts' exit threshold must be in [0, 1]", "part_exit_threshold");
-  if(!(s.core_region_slack >= 0 && s.core_region_slack <= 10))
-    throw Invalid_input_error("the core region's slack must be in [0, 10]", "core_region_slack");
-  if(s.max_depth < 1)
-    throw Invalid_input_error("the depth of the hierarchy must be at least 1, got " + std::to_string(s.max_depth),
-                              "max_depth");
-  if(!(s.min_part_size >= 0 && s.min_part_size < 1))
-    throw Invalid_input_error("the minimum part size must be in [0, 1)", "min_part_size");
-  if(!(dp.cut_window >= 0 && dp.cut_window <= 0.9))
-    throw Invalid_input_error("the cut window must be in [0, 0.9]", "cut_window");
-  if(!(dp.min_concave_share >= 0 && dp.min_concave_share <= 1))
-    throw Invalid_input_error("the concave share of a cut must be in [0, 1]", "concave_cut_share");
-  if(!(dp.max_part_fraction > 0 && dp.max_part_fraction <= 1))
-    throw Invalid_input_error("the largest part fraction must be in (0, 1]", "max_part_fraction");
-  if(!(rp.band > 0) || !(rp.convex_weight >= 0))
-    throw Invalid_input_error("the refinement band must be positive", "refinement_band");
-  if(!(s.gorelick_fraction > 0 && s.gorelick_fraction < 1))
-    throw Invalid_input_error("the Gorelick fraction must be in (0, 1)", "gorelick_fraction");
-  if(s.consensus_grids < 1 || s.consensus_grids > 15)
-    throw Invalid_input_error("the number of consensus grids must be in [1, 15], got " +
-                                  std::to_string(s.consensus_grids),
-                              "consensus_grids");
-  return s;
-}
 
 // One connected component as a problem of its own: faces and vertices renumbered in their
 // order, the dual graph's edges kept in their order.
@@ -223,7 +138,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   const Stage_reporter report(s.verbose);
   auto start = std::chrono::steady_clock::now();
   Dual_graph built;
-  if(prebuilt == nullptr) built = build_dual_graph(tm, r.geometry, np, r.statistics.threads);
+  if(prebuilt == nullptr) built = build_dual_graph(tm, r.geometry, np, s.dual_graph);
   const Dual_graph& dual = prebuilt ? *prebuilt : built;
   const std::size_t n = dual.number_of_faces();
   std::vector<char> real_face(n);

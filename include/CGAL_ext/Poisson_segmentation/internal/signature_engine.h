@@ -12,6 +12,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/principal_frame.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/internal/surface_boundary.h>
 #include <CGAL_ext/Poisson_segmentation/internal/voxelizers.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
@@ -48,68 +49,7 @@ struct Poisson_signature_result
   }
 };
 
-/// The `voxel_resolution` asked for.
-template <typename NamedParameters>
-int requested_resolution(const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  return choose_parameter(get_parameter(np, internal_np::voxel_resolution), defaults::voxel_resolution);
-}
 
-/// The signature stage's named parameters, read and checked once.
-struct Signature_settings
-{
-  int resolution = defaults::voxel_resolution;
-  Voxelizer voxelizer = defaults::voxelizer;
-  Poisson_solver solver = defaults::poisson_solver;
-  double tolerance = defaults::solver_tolerance;
-  int ring = defaults::signature_ring;
-  double max_voxels = defaults::maximum_voxels;
-  bool close_holes = defaults::close_holes;
-  double memory_limit = 0;
-  bool in_principal_frame = defaults::principal_frame;
-  bool interpolated = defaults::interpolated_signature;
-  bool surface_boundary = defaults::surface_boundary;
-  unsigned threads = 1;
-  bool verbose = false;
-};
-
-template <typename NamedParameters>
-Signature_settings read_signature_settings(const NamedParameters& np)
-{
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
-  Signature_settings s;
-  s.resolution = requested_resolution(np);
-  s.voxelizer = choose_parameter(get_parameter(np, internal_np::voxelizer), defaults::voxelizer);
-  s.solver = choose_parameter(get_parameter(np, internal_np::poisson_solver), defaults::poisson_solver);
-  s.tolerance = choose_parameter(get_parameter(np, internal_np::solver_tolerance), defaults::solver_tolerance);
-  s.ring = choose_parameter(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
-  s.max_voxels = choose_parameter(get_parameter(np, internal_np::maximum_voxels), defaults::maximum_voxels);
-  s.close_holes = choose_parameter(get_parameter(np, internal_np::close_holes), defaults::close_holes);
-  s.memory_limit = choose_parameter(get_parameter(np, internal_np::memory_limit), defaults::memory_limit());
-  const Decomposition_strategy strategy =
-      choose_parameter(get_parameter(np, internal_np::decomposition_strategy), defaults::decomposition_strategy);
-  s.in_principal_frame =
-      choose_parameter(get_parameter(np, internal_np::principal_frame), defaults::principal_frame_for(strategy));
-  s.interpolated = choose_parameter(get_parameter(np, internal_np::interpolated_signature),
-                                    defaults::interpolated_signature_for(strategy));
-  s.surface_boundary =
-      choose_parameter(get_parameter(np, internal_np::surface_boundary), defaults::surface_boundary_for(strategy));
-  const int requested_threads = choose_parameter(get_parameter(np, internal_np::threads), defaults::threads);
-  s.verbose = choose_parameter(get_parameter(np, CGAL::internal_np::verbose), defaults::verbose);
-  if(s.ring < 0)
-    throw Invalid_input_error("the signature ring must be at least 0, got " + std::to_string(s.ring), "signature_ring");
-  if(requested_threads < 0)
-    throw Invalid_input_error("the number of threads must be at least 0, got " + std::to_string(requested_threads),
-                              "threads");
-  s.threads = thread_count(requested_threads);
-  if(!(s.tolerance > 0 && s.tolerance < 1))
-    throw Invalid_input_error("the solver tolerance must be in (0, 1), got " + std::to_string(s.tolerance),
-                              "solver_tolerance");
-  return s;
-}
 
 /// The mesh's geometry as every grid reads it: holes counted (an open mesh is refused unless
 /// `close_holes`), scaled by a power of two to a size of about 1, moved to the shape's principal
@@ -149,6 +89,9 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, s.resolution, s.max_voxels);
   voxelize_with(s.voxelizer, tm, r.geometry, r.grid, np, s.threads);
   r.statistics.threads = s.threads;
+  r.statistics.principal_frame = s.in_principal_frame;
+  r.statistics.interpolated_signature = s.interpolated;
+  r.statistics.surface_boundary = s.surface_boundary;
   r.statistics.seconds_voxelize = seconds_geometry + seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);
@@ -193,11 +136,11 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   return r;
 }
 
-/// The signature on the grid the named parameters ask for.
+/// The signature on the grid `s` asks for (CGAL's maps from `np`).
 template <typename TriangleMesh, typename NamedParameters>
-Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np)
+Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const NamedParameters& np,
+                                                   const Signature_settings& s)
 {
-  const Signature_settings s = read_signature_settings(np);
   const auto start = std::chrono::steady_clock::now();
   Mesh_geometry geometry = signature_geometry(tm, np, s);
   return signature_on_grid(tm, np, std::move(geometry), s, seconds_since(start));

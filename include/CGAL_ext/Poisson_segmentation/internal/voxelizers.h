@@ -8,6 +8,7 @@
 #include <CGAL_ext/Poisson_segmentation/internal/aabb_tree.h>
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
 #include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
+#include <CGAL_ext/Poisson_segmentation/internal/settings.h>
 #include <CGAL_ext/Poisson_segmentation/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -300,15 +301,12 @@ template <typename TriangleMesh, typename NamedParameters>
 void voxelize_by_side_of_triangle_mesh(const TriangleMesh& tm, const Mesh_geometry& geometry, Voxel_grid& grid,
                                        const NamedParameters& np)
 {
-  using CGAL::parameters::choose_parameter;
-  using CGAL::parameters::get_parameter;
   using GT = typename CGAL::GetGeomTraits<TriangleMesh, NamedParameters>::type;
   using VPM = typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
   if(!CGAL::is_triangle_mesh(tm))
     throw Invalid_input_error("Side_of_triangle_mesh needs a triangle mesh");
-  const GT gt = choose_parameter<GT>(get_parameter(np, CGAL::internal_np::geom_traits));
-  const VPM vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
-                                   get_const_property_map(CGAL::vertex_point, tm));
+  const GT gt = geom_traits_of<TriangleMesh>(np);
+  const VPM vpm = vertex_point_map_of(tm, np);
   CGAL::Side_of_triangle_mesh<TriangleMesh, GT, VPM> side(tm, vpm, gt);
   std::fill(grid.inside_flags().begin(), grid.inside_flags().end(), 0);
   for(int k = 0; k < grid.size(2); ++k)
