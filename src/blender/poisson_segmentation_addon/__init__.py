@@ -3,7 +3,7 @@
 
 Splits the active mesh object into parts (a torso and its limbs): an integer face attribute
 `part`, one material per part, and optionally one object per part. The computation is the
-package's Python module `poisson_segmentation`, bundled in the add-on's zip (built for the
+Python package `poisson_segmentation` of this project, bundled in the add-on's zip (built for the
 Python 3.11 of Debian's Blender 3.4) or installed where Blender's Python finds it."""
 
 bl_info = {
