@@ -14,8 +14,8 @@ and line in DIR/summary.jsonl with "status" "ok", "error", "crashed" or "timeout
 appended to as tasks finish, so that after a kill --resume skips the meshes done (an "ok" line
 with every output there), and rewritten in input order at the end. A mesh whose worker dies more
 often than the scheduler allows (distributed.scheduler.allowed-failures) is "crashed"; the other
-meshes go on. DIR and the meshes must be at the same paths on every worker (a shared folder when
-the workers are on other machines), as must the tool. Exit status: 0 if every mesh is ok, 1 if
+meshes go on. Every worker needs this package and the tool (the Debian package installs both),
+and DIR and the meshes at the same paths (a shared folder when the workers are on other machines). Exit status: 0 if every mesh is ok, 1 if
 any is not, 2 on a bad command line, 130 on ^C.
 """
 import argparse
