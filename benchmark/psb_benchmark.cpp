@@ -201,276 +201,301 @@ std::string fmt(double v, int precision = 3)
   return s.str();
 }
 
+// The command line; throws on a bad one. `--help` prints the usage and exits.
+Options parse_options(int argc, char** argv)
+{
+  Options o;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw std::runtime_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "--help") {
+      std::cout << usage_text;
+      std::exit(0);
+    } else if(a == "--psb") o.psb = value();
+    else if(a == "--cache") o.cache = value();
+    else if(a == "--manifest") o.manifest = value();
+    else if(a == "--markdown") o.markdown = value();
+    else if(a == "--csv") o.csv = value();
+    else if(a == "--per-mesh") o.per_mesh = value();
+    else if(a == "--methods") o.methods = split(value(), ',');
+    else if(a == "--categories") o.categories = split(value(), ',');
+    else if(a == "--per-category") o.per_category = std::stoi(value());
+    else if(a == "--skip-per-category") o.skip_per_category = std::stoi(value());
+    else if(a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
+    else if(a == "--resolution") o.resolution = std::stoi(value());
+    else if(a == "--exit-threshold") o.exit_threshold = std::stod(value());
+    else if(a == "--min-part-size") o.min_part_size = std::stod(value());
+    else if(a == "--band") o.band = std::stod(value());
+    else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
+    else if(a == "--no-refine") o.refine = false;
+    else if(a == "--mesh-axes") o.mesh_axes = true;
+    else if(a == "--voxel-maximum") o.voxel_maximum = true;
+    else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
+    else if(a == "--core") o.core = value();
+    else if(a == "--stump-ratio") o.stump_ratio = std::stod(value());
+    else if(a == "--last-high-peak") o.last_high = true;
+    else if(a == "--depth") o.depth = std::stoi(value());
+    else if(a == "--part-exit-threshold") o.part_exit_threshold = std::stod(value());
+    else if(a == "--core-region-slack") o.core_region_slack = std::stod(value());
+    else if(a == "--grids") o.grids = std::stoi(value());
+    else if(a == "--cut-window") o.cut_window = std::stod(value());
+    else if(a == "--concave-share") o.concave_share = std::stod(value());
+    else throw std::runtime_error("unknown option " + a);
+  }
+  if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");
+  return o;
+}
+
+// The models to score, with their meshes and human segmentations: the archives unpacked into
+// the cache when given their folder, the manifest's categories, the selection of the options.
+std::vector<Model> select_models(Options& o)
+{
+  // Unpack the archives when given their folder.
+  std::string root = o.psb;
+  if(fs::is_directory(o.psb + "/off") && fs::is_directory(o.psb + "/seg")) {
+    root = o.cache;
+    if(!fs::exists(root + "/Benchmark")) {
+      fs::create_directories(root);
+      for(const char* sub : {"off", "seg"})
+        for(const auto& entry : fs::directory_iterator(o.psb + "/" + sub)) {
+          const std::string cmd = "tar xJf '" + entry.path().string() + "' -C '" + root + "'";
+          if(std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot unpack " + entry.path().string());
+        }
+    }
+    if(o.manifest.empty()) o.manifest = o.psb + "/MANIFEST.tsv";
+  }
+  if(o.manifest.empty())
+    for(const std::string& candidate : {o.psb + "/MANIFEST.tsv", o.psb + "/../MANIFEST.tsv"})
+      if(fs::exists(candidate)) o.manifest = candidate;
+
+  // The models: from the manifest, or every <id>.off with its category by PSB numbering.
+  std::vector<Model> models;
+  if(!o.manifest.empty()) {
+    std::ifstream in(o.manifest);
+    std::string line;
+    std::getline(in, line);
+    while(std::getline(in, line)) {
+      const auto cols = split(line, '\t');
+      if(cols.size() < 2) continue;
+      models.push_back({std::stoi(cols[0]), cols[1], "", {}, 0});
+    }
+  } else {
+    for(const auto& entry : fs::directory_iterator(root))
+      if(entry.path().extension() == ".off") {
+        const int id = std::stoi(entry.path().stem().string());
+        models.push_back({id, psb_categories[static_cast<std::size_t>((id - 1) / 20) % psb_categories.size()], "", {}, 0});
+      }
+    std::sort(models.begin(), models.end(), [](const Model& a, const Model& b) { return a.id < b.id; });
+  }
+  // The benchmark's segment counts per model (line i: model i), for the -k methods.
+  std::vector<int> nseg;
+  for(const std::string& candidate : {o.psb + "/parameters/nSeg-ByModel.txt", o.psb + "/../parameters/nSeg-ByModel.txt"})
+    if(fs::exists(candidate) && nseg.empty()) {
+      std::ifstream in(candidate);
+      double v;
+      while(in >> v) nseg.push_back(static_cast<int>(std::lround(v)));
+    }
+  std::map<std::string, int> taken, seen;
+  std::vector<Model> selected;
+  for(Model& m : models) {
+    if(!o.categories.empty() && std::find(o.categories.begin(), o.categories.end(), m.category) == o.categories.end())
+      continue;
+    if(seen[m.category]++ < o.skip_per_category) continue;
+    if(o.per_category > 0 && taken[m.category] >= o.per_category) continue;
+    m.mesh = root + "/" + std::to_string(m.id) + ".off";
+    const std::string dir = root + "/Benchmark/" + std::to_string(m.id);
+    if(!fs::exists(m.mesh) || !fs::is_directory(dir)) continue;
+    for(const auto& entry : fs::directory_iterator(dir))
+      if(entry.path().extension() == ".seg") m.human.push_back(entry.path().string());
+    std::sort(m.human.begin(), m.human.end());
+    if(m.human.empty()) continue;
+    if(m.id >= 1 && static_cast<std::size_t>(m.id) <= nseg.size()) m.target_segments = nseg[m.id - 1];
+    ++taken[m.category];
+    selected.push_back(m);
+  }
+  if(selected.empty()) throw std::runtime_error("no benchmark model found under " + root);
+  return selected;
+}
+
+// Every model by every method, `o.jobs` models at a time, with a progress line per model.
+std::vector<std::vector<Score>> score_models(const Options& o, const std::vector<Model>& selected)
+{
+  // Every model, every method; interleaved so that slow phases of the machine hit all alike.
+  std::vector<std::vector<Score>> scores(selected.size(), std::vector<Score>(o.methods.size()));
+  std::atomic<std::size_t> next{0}, done{0};
+  std::mutex print;
+  const tools::Stopwatch clock;
+  auto worker = [&]() {
+    for(std::size_t i; (i = next++) < selected.size();) {
+      const Model& m = selected[i];
+      try {
+        tools::Input_mesh in = tools::read_input_mesh(m.mesh);
+        if(in.mesh.number_of_faces() != in.polygons.size())
+          throw std::runtime_error(m.mesh + ": not a triangle mesh");
+        std::vector<std::vector<std::size_t>> humans;
+        for(const auto& h : m.human) humans.push_back(tools::read_segmentation(h, in.polygons.size()));
+        // Areas by input face for the Hamming distance.
+        const std::vector<double> input_area = tools::input_face_areas(in);
+        for(std::size_t k = 0; k < o.methods.size(); ++k) {
+          try {
+            scores[i][k] = run_method(o, o.methods[k], m, in, input_area, humans);
+          } catch(const std::exception& e) {
+            scores[i][k].error = e.what();
+          }
+        }
+      } catch(const std::exception& e) {
+        for(auto& s : scores[i]) s.error = e.what();
+      }
+      const std::size_t d = ++done;
+      const double elapsed = clock.seconds();
+      std::lock_guard<std::mutex> lock(print);
+      std::cerr << "[" << d << "/" << selected.size() << "] " << m.category << " " << m.id;
+      for(std::size_t k = 0; k < o.methods.size(); ++k)
+        std::cerr << "  " << o.methods[k] << " " << (scores[i][k].ok ? fmt(scores[i][k].s.rand_error) : "error");
+      std::cerr << "  (" << fmt(elapsed * (selected.size() - d) / d, 0) << " s left)\n";
+      for(std::size_t k = 0; k < o.methods.size(); ++k)
+        if(!scores[i][k].ok) std::cerr << "  " << o.methods[k] << ": " << scores[i][k].error << '\n';
+    }
+  };
+  std::vector<std::thread> threads;
+  for(int t = 0; t < o.jobs; ++t) threads.emplace_back(worker);
+  for(auto& t : threads) t.join();
+  return scores;
+}
+
+// Per-category means, the headline (the mean over categories), and the files asked for.
+void report(const Options& o, const std::vector<Model>& selected, const std::vector<std::vector<Score>>& scores)
+{
+  // Per category means; the headline is the mean over categories.
+  std::vector<std::string> categories;
+  for(const Model& m : selected)
+    if(std::find(categories.begin(), categories.end(), m.category) == categories.end()) categories.push_back(m.category);
+  struct Row
+  {
+    double v[9] = {0};
+    int n = 0, cd_n = 0;
+  };
+  std::vector<std::map<std::string, Row>> table(o.methods.size());
+  for(std::size_t i = 0; i < selected.size(); ++i)
+    for(std::size_t k = 0; k < o.methods.size(); ++k) {
+      const Score& s = scores[i][k];
+      if(!s.ok) continue;
+      Row& r = table[k][selected[i].category];
+      const double vals[9] = {s.s.rand_error, s.s.cut_discrepancy, s.s.hamming, s.s.hamming_rm, s.s.hamming_rf,
+                              s.s.gce, s.s.lce, s.parts, s.seconds};
+      for(int c = 0; c < 9; ++c)
+        if(c != 1) r.v[c] += vals[c];
+      if(std::isfinite(s.s.cut_discrepancy)) {
+        r.v[1] += s.s.cut_discrepancy;
+        ++r.cd_n;
+      }
+      ++r.n;
+    }
+  auto mean_of = [&](const Row& r, int c) {
+    if(c == 1) return r.cd_n ? r.v[1] / r.cd_n : std::numeric_limits<double>::quiet_NaN();
+    return r.n ? r.v[c] / r.n : std::numeric_limits<double>::quiet_NaN();
+  };
+  const char* names[9] = {"1-RI", "CD", "HD", "Rm", "Rf", "GCE", "LCE", "parts", "seconds"};
+  std::vector<std::vector<double>> headline(o.methods.size(), std::vector<double>(9, 0));
+  for(std::size_t k = 0; k < o.methods.size(); ++k)
+    for(int c = 0; c < 9; ++c) {
+      double sum = 0;
+      int n = 0;
+      for(const auto& cat : categories) {
+        const double v = mean_of(table[k][cat], c);
+        if(std::isfinite(v)) {
+          sum += v;
+          ++n;
+        }
+      }
+      headline[k][c] = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+    }
+
+  std::ostringstream md;
+  md << "## Headline: mean over " << categories.size() << " categories (" << selected.size() << " meshes)\n\n| method |";
+  for(const char* n : names) md << ' ' << n << " |";
+  md << "\n|---|";
+  for(int c = 0; c < 9; ++c) md << "---:|";
+  md << '\n';
+  for(std::size_t k = 0; k < o.methods.size(); ++k) {
+    md << "| " << o.methods[k] << " |";
+    for(int c = 0; c < 9; ++c) md << ' ' << fmt(headline[k][c], c == 7 ? 1 : 3) << " |";
+    md << '\n';
+  }
+  md << "\n## 1 - Rand index per category\n\n| category |";
+  for(const auto& m : o.methods) md << ' ' << m << " |";
+  md << "\n|---|";
+  for(std::size_t k = 0; k < o.methods.size(); ++k) md << "---:|";
+  md << '\n';
+  for(const auto& cat : categories) {
+    md << "| " << cat << " |";
+    for(std::size_t k = 0; k < o.methods.size(); ++k) md << ' ' << fmt(mean_of(table[k][cat], 0)) << " |";
+    md << '\n';
+  }
+  md << "| **mean** |";
+  for(std::size_t k = 0; k < o.methods.size(); ++k) md << " **" << fmt(headline[k][0]) << "** |";
+  md << '\n';
+  for(std::size_t k = 0; k < o.methods.size(); ++k) {
+    md << "\n## " << o.methods[k] << "\n\n| category | meshes |";
+    for(const char* n : names) md << ' ' << n << " |";
+    md << "\n|---|---:|";
+    for(int c = 0; c < 9; ++c) md << "---:|";
+    md << '\n';
+    for(const auto& cat : categories) {
+      const Row& r = table[k][cat];
+      md << "| " << cat << " | " << r.n << " |";
+      for(int c = 0; c < 9; ++c) md << ' ' << fmt(mean_of(r, c), c == 7 ? 1 : 3) << " |";
+      md << '\n';
+    }
+  }
+  std::cout << md.str();
+  if(!o.markdown.empty()) tools::write_file_atomically(o.markdown, [&](std::ostream& out) { out << md.str(); });
+  if(!o.csv.empty())
+    tools::write_file_atomically(o.csv, [&](std::ostream& out) {
+      out << "method,category,meshes,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds\n";
+      for(std::size_t k = 0; k < o.methods.size(); ++k) {
+        for(const auto& cat : categories) {
+          const Row& r = table[k][cat];
+          out << o.methods[k] << ',' << cat << ',' << r.n;
+          for(int c = 0; c < 9; ++c) out << ',' << fmt(mean_of(r, c), 6);
+          out << '\n';
+        }
+        out << o.methods[k] << ",mean," << selected.size();
+        for(int c = 0; c < 9; ++c) out << ',' << fmt(headline[k][c], 6);
+        out << '\n';
+      }
+    });
+  if(!o.per_mesh.empty())
+    tools::write_file_atomically(o.per_mesh, [&](std::ostream& out) {
+      out << "method,category,model,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds,error\n";
+      for(std::size_t k = 0; k < o.methods.size(); ++k)
+        for(std::size_t i = 0; i < selected.size(); ++i) {
+          const Score& s = scores[i][k];
+          out << o.methods[k] << ',' << selected[i].category << ',' << selected[i].id << ',' << fmt(s.s.rand_error, 6)
+              << ',' << fmt(s.s.cut_discrepancy, 6) << ',' << fmt(s.s.hamming, 6) << ',' << fmt(s.s.hamming_rm, 6) << ','
+              << fmt(s.s.hamming_rf, 6) << ',' << fmt(s.s.gce, 6) << ',' << fmt(s.s.lce, 6) << ',' << fmt(s.parts, 1)
+              << ',' << fmt(s.seconds, 4) << ',' << (s.ok ? "" : s.error) << '\n';
+        }
+    });
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   Options o;
   try {
-    for(int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      auto value = [&]() -> std::string {
-        if(i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-        return argv[++i];
-      };
-      if(a == "--help") {
-        std::cout << usage_text;
-        return 0;
-      } else if(a == "--psb") o.psb = value();
-      else if(a == "--cache") o.cache = value();
-      else if(a == "--manifest") o.manifest = value();
-      else if(a == "--markdown") o.markdown = value();
-      else if(a == "--csv") o.csv = value();
-      else if(a == "--per-mesh") o.per_mesh = value();
-      else if(a == "--methods") o.methods = split(value(), ',');
-      else if(a == "--categories") o.categories = split(value(), ',');
-      else if(a == "--per-category") o.per_category = std::stoi(value());
-      else if(a == "--skip-per-category") o.skip_per_category = std::stoi(value());
-      else if(a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
-      else if(a == "--resolution") o.resolution = std::stoi(value());
-      else if(a == "--exit-threshold") o.exit_threshold = std::stod(value());
-      else if(a == "--min-part-size") o.min_part_size = std::stod(value());
-      else if(a == "--band") o.band = std::stod(value());
-      else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
-      else if(a == "--no-refine") o.refine = false;
-      else if(a == "--mesh-axes") o.mesh_axes = true;
-      else if(a == "--voxel-maximum") o.voxel_maximum = true;
-      else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
-      else if(a == "--core") o.core = value();
-      else if(a == "--stump-ratio") o.stump_ratio = std::stod(value());
-      else if(a == "--last-high-peak") o.last_high = true;
-      else if(a == "--depth") o.depth = std::stoi(value());
-      else if(a == "--part-exit-threshold") o.part_exit_threshold = std::stod(value());
-      else if(a == "--core-region-slack") o.core_region_slack = std::stod(value());
-      else if(a == "--grids") o.grids = std::stoi(value());
-      else if(a == "--cut-window") o.cut_window = std::stod(value());
-      else if(a == "--concave-share") o.concave_share = std::stod(value());
-      else throw std::runtime_error("unknown option " + a);
-    }
-    if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");
+    o = parse_options(argc, argv);
   } catch(const std::exception& e) {
     std::cerr << "psb_benchmark: " << e.what() << "\n(see psb_benchmark --help)\n";
     return 2;
   }
-
   try {
-    // Unpack the archives when given their folder.
-    std::string root = o.psb;
-    if(fs::is_directory(o.psb + "/off") && fs::is_directory(o.psb + "/seg")) {
-      root = o.cache;
-      if(!fs::exists(root + "/Benchmark")) {
-        fs::create_directories(root);
-        for(const char* sub : {"off", "seg"})
-          for(const auto& entry : fs::directory_iterator(o.psb + "/" + sub)) {
-            const std::string cmd = "tar xJf '" + entry.path().string() + "' -C '" + root + "'";
-            if(std::system(cmd.c_str()) != 0) throw std::runtime_error("cannot unpack " + entry.path().string());
-          }
-      }
-      if(o.manifest.empty()) o.manifest = o.psb + "/MANIFEST.tsv";
-    }
-    if(o.manifest.empty())
-      for(const std::string& candidate : {o.psb + "/MANIFEST.tsv", o.psb + "/../MANIFEST.tsv"})
-        if(fs::exists(candidate)) o.manifest = candidate;
-
-    // The models: from the manifest, or every <id>.off with its category by PSB numbering.
-    std::vector<Model> models;
-    if(!o.manifest.empty()) {
-      std::ifstream in(o.manifest);
-      std::string line;
-      std::getline(in, line);
-      while(std::getline(in, line)) {
-        const auto cols = split(line, '\t');
-        if(cols.size() < 2) continue;
-        models.push_back({std::stoi(cols[0]), cols[1], "", {}, 0});
-      }
-    } else {
-      for(const auto& entry : fs::directory_iterator(root))
-        if(entry.path().extension() == ".off") {
-          const int id = std::stoi(entry.path().stem().string());
-          models.push_back({id, psb_categories[static_cast<std::size_t>((id - 1) / 20) % psb_categories.size()], "", {}, 0});
-        }
-      std::sort(models.begin(), models.end(), [](const Model& a, const Model& b) { return a.id < b.id; });
-    }
-    // The benchmark's segment counts per model (line i: model i), for the -k methods.
-    std::vector<int> nseg;
-    for(const std::string& candidate : {o.psb + "/parameters/nSeg-ByModel.txt", o.psb + "/../parameters/nSeg-ByModel.txt"})
-      if(fs::exists(candidate) && nseg.empty()) {
-        std::ifstream in(candidate);
-        double v;
-        while(in >> v) nseg.push_back(static_cast<int>(std::lround(v)));
-      }
-    std::map<std::string, int> taken, seen;
-    std::vector<Model> selected;
-    for(Model& m : models) {
-      if(!o.categories.empty() && std::find(o.categories.begin(), o.categories.end(), m.category) == o.categories.end())
-        continue;
-      if(seen[m.category]++ < o.skip_per_category) continue;
-      if(o.per_category > 0 && taken[m.category] >= o.per_category) continue;
-      m.mesh = root + "/" + std::to_string(m.id) + ".off";
-      const std::string dir = root + "/Benchmark/" + std::to_string(m.id);
-      if(!fs::exists(m.mesh) || !fs::is_directory(dir)) continue;
-      for(const auto& entry : fs::directory_iterator(dir))
-        if(entry.path().extension() == ".seg") m.human.push_back(entry.path().string());
-      std::sort(m.human.begin(), m.human.end());
-      if(m.human.empty()) continue;
-      if(m.id >= 1 && static_cast<std::size_t>(m.id) <= nseg.size()) m.target_segments = nseg[m.id - 1];
-      ++taken[m.category];
-      selected.push_back(m);
-    }
-    if(selected.empty()) throw std::runtime_error("no benchmark model found under " + root);
-
-    // Every model, every method; interleaved so that slow phases of the machine hit all alike.
-    std::vector<std::vector<Score>> scores(selected.size(), std::vector<Score>(o.methods.size()));
-    std::atomic<std::size_t> next{0}, done{0};
-    std::mutex print;
-    const tools::Stopwatch clock;
-    auto worker = [&]() {
-      for(std::size_t i; (i = next++) < selected.size();) {
-        const Model& m = selected[i];
-        try {
-          tools::Input_mesh in = tools::read_input_mesh(m.mesh);
-          if(in.mesh.number_of_faces() != in.polygons.size())
-            throw std::runtime_error(m.mesh + ": not a triangle mesh");
-          std::vector<std::vector<std::size_t>> humans;
-          for(const auto& h : m.human) humans.push_back(tools::read_segmentation(h, in.polygons.size()));
-          // Areas by input face for the Hamming distance.
-          const std::vector<double> input_area = tools::input_face_areas(in);
-          for(std::size_t k = 0; k < o.methods.size(); ++k) {
-            try {
-              scores[i][k] = run_method(o, o.methods[k], m, in, input_area, humans);
-            } catch(const std::exception& e) {
-              scores[i][k].error = e.what();
-            }
-          }
-        } catch(const std::exception& e) {
-          for(auto& s : scores[i]) s.error = e.what();
-        }
-        const std::size_t d = ++done;
-        const double elapsed = clock.seconds();
-        std::lock_guard<std::mutex> lock(print);
-        std::cerr << "[" << d << "/" << selected.size() << "] " << m.category << " " << m.id;
-        for(std::size_t k = 0; k < o.methods.size(); ++k)
-          std::cerr << "  " << o.methods[k] << " " << (scores[i][k].ok ? fmt(scores[i][k].s.rand_error) : "error");
-        std::cerr << "  (" << fmt(elapsed * (selected.size() - d) / d, 0) << " s left)\n";
-        for(std::size_t k = 0; k < o.methods.size(); ++k)
-          if(!scores[i][k].ok) std::cerr << "  " << o.methods[k] << ": " << scores[i][k].error << '\n';
-      }
-    };
-    std::vector<std::thread> threads;
-    for(int t = 0; t < o.jobs; ++t) threads.emplace_back(worker);
-    for(auto& t : threads) t.join();
-
-    // Per category means; the headline is the mean over categories.
-    std::vector<std::string> categories;
-    for(const Model& m : selected)
-      if(std::find(categories.begin(), categories.end(), m.category) == categories.end()) categories.push_back(m.category);
-    struct Row
-    {
-      double v[9] = {0};
-      int n = 0, cd_n = 0;
-    };
-    std::vector<std::map<std::string, Row>> table(o.methods.size());
-    for(std::size_t i = 0; i < selected.size(); ++i)
-      for(std::size_t k = 0; k < o.methods.size(); ++k) {
-        const Score& s = scores[i][k];
-        if(!s.ok) continue;
-        Row& r = table[k][selected[i].category];
-        const double vals[9] = {s.s.rand_error, s.s.cut_discrepancy, s.s.hamming, s.s.hamming_rm, s.s.hamming_rf,
-                                s.s.gce, s.s.lce, s.parts, s.seconds};
-        for(int c = 0; c < 9; ++c)
-          if(c != 1) r.v[c] += vals[c];
-        if(std::isfinite(s.s.cut_discrepancy)) {
-          r.v[1] += s.s.cut_discrepancy;
-          ++r.cd_n;
-        }
-        ++r.n;
-      }
-    auto mean_of = [&](const Row& r, int c) {
-      if(c == 1) return r.cd_n ? r.v[1] / r.cd_n : std::numeric_limits<double>::quiet_NaN();
-      return r.n ? r.v[c] / r.n : std::numeric_limits<double>::quiet_NaN();
-    };
-    const char* names[9] = {"1-RI", "CD", "HD", "Rm", "Rf", "GCE", "LCE", "parts", "seconds"};
-    std::vector<std::vector<double>> headline(o.methods.size(), std::vector<double>(9, 0));
-    for(std::size_t k = 0; k < o.methods.size(); ++k)
-      for(int c = 0; c < 9; ++c) {
-        double sum = 0;
-        int n = 0;
-        for(const auto& cat : categories) {
-          const double v = mean_of(table[k][cat], c);
-          if(std::isfinite(v)) {
-            sum += v;
-            ++n;
-          }
-        }
-        headline[k][c] = n ? sum / n : std::numeric_limits<double>::quiet_NaN();
-      }
-
-    std::ostringstream md;
-    md << "## Headline: mean over " << categories.size() << " categories (" << selected.size() << " meshes)\n\n| method |";
-    for(const char* n : names) md << ' ' << n << " |";
-    md << "\n|---|";
-    for(int c = 0; c < 9; ++c) md << "---:|";
-    md << '\n';
-    for(std::size_t k = 0; k < o.methods.size(); ++k) {
-      md << "| " << o.methods[k] << " |";
-      for(int c = 0; c < 9; ++c) md << ' ' << fmt(headline[k][c], c == 7 ? 1 : 3) << " |";
-      md << '\n';
-    }
-    md << "\n## 1 - Rand index per category\n\n| category |";
-    for(const auto& m : o.methods) md << ' ' << m << " |";
-    md << "\n|---|";
-    for(std::size_t k = 0; k < o.methods.size(); ++k) md << "---:|";
-    md << '\n';
-    for(const auto& cat : categories) {
-      md << "| " << cat << " |";
-      for(std::size_t k = 0; k < o.methods.size(); ++k) md << ' ' << fmt(mean_of(table[k][cat], 0)) << " |";
-      md << '\n';
-    }
-    md << "| **mean** |";
-    for(std::size_t k = 0; k < o.methods.size(); ++k) md << " **" << fmt(headline[k][0]) << "** |";
-    md << '\n';
-    for(std::size_t k = 0; k < o.methods.size(); ++k) {
-      md << "\n## " << o.methods[k] << "\n\n| category | meshes |";
-      for(const char* n : names) md << ' ' << n << " |";
-      md << "\n|---|---:|";
-      for(int c = 0; c < 9; ++c) md << "---:|";
-      md << '\n';
-      for(const auto& cat : categories) {
-        const Row& r = table[k][cat];
-        md << "| " << cat << " | " << r.n << " |";
-        for(int c = 0; c < 9; ++c) md << ' ' << fmt(mean_of(r, c), c == 7 ? 1 : 3) << " |";
-        md << '\n';
-      }
-    }
-    std::cout << md.str();
-    if(!o.markdown.empty()) tools::write_file_atomically(o.markdown, [&](std::ostream& out) { out << md.str(); });
-    if(!o.csv.empty())
-      tools::write_file_atomically(o.csv, [&](std::ostream& out) {
-        out << "method,category,meshes,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds\n";
-        for(std::size_t k = 0; k < o.methods.size(); ++k) {
-          for(const auto& cat : categories) {
-            const Row& r = table[k][cat];
-            out << o.methods[k] << ',' << cat << ',' << r.n;
-            for(int c = 0; c < 9; ++c) out << ',' << fmt(mean_of(r, c), 6);
-            out << '\n';
-          }
-          out << o.methods[k] << ",mean," << selected.size();
-          for(int c = 0; c < 9; ++c) out << ',' << fmt(headline[k][c], 6);
-          out << '\n';
-        }
-      });
-    if(!o.per_mesh.empty())
-      tools::write_file_atomically(o.per_mesh, [&](std::ostream& out) {
-        out << "method,category,model,rand_error,cut_discrepancy,hamming,hamming_rm,hamming_rf,gce,lce,parts,seconds,error\n";
-        for(std::size_t k = 0; k < o.methods.size(); ++k)
-          for(std::size_t i = 0; i < selected.size(); ++i) {
-            const Score& s = scores[i][k];
-            out << o.methods[k] << ',' << selected[i].category << ',' << selected[i].id << ',' << fmt(s.s.rand_error, 6)
-                << ',' << fmt(s.s.cut_discrepancy, 6) << ',' << fmt(s.s.hamming, 6) << ',' << fmt(s.s.hamming_rm, 6) << ','
-                << fmt(s.s.hamming_rf, 6) << ',' << fmt(s.s.gce, 6) << ',' << fmt(s.s.lce, 6) << ',' << fmt(s.parts, 1)
-                << ',' << fmt(s.seconds, 4) << ',' << (s.ok ? "" : s.error) << '\n';
-          }
-      });
+    const std::vector<Model> selected = select_models(o);
+    report(o, selected, score_models(o, selected));
   } catch(const std::exception& e) {
     std::cerr << "psb_benchmark: " << e.what() << '\n';
     return 1;
