@@ -6,7 +6,8 @@
 Installs the add-on from its zip as Blender's preferences do, imports the OBJ, runs
 Object > Segment into Parts at its defaults, and checks the face attribute `part` against the
 tool's labels for the same faces; then one material per part, the parts separated into objects,
-an error reported (not a crash) on a mesh without volume, and a Workbench picture of the parts."""
+a cube of quads as one part, an error reported (not a crash) on a mesh without volume, and a
+Workbench picture of the parts."""
 import sys
 import traceback
 
@@ -77,6 +78,14 @@ def main():
     pieces = [o for o in bpy.data.objects if o.type == "MESH" and (o is obj or o not in before)]
     check(len(pieces) == parts, f"{len(pieces)} objects for {parts} parts")
     check(sum(len(o.data.polygons) for o in pieces) == faces, "separating lost faces")
+
+    # Quads (the polygon path): a cube is one part, one label per quad.
+    bpy.ops.mesh.primitive_cube_add()
+    cube = bpy.context.active_object
+    check(bpy.ops.object.poisson_segment() == {"FINISHED"}, "the cube was not segmented")
+    labels = np.empty(len(cube.data.polygons), dtype=np.int32)
+    cube.data.attributes["part"].data.foreach_get("value", labels)
+    check(len(labels) == 6 and not labels.any(), f"the cube's quads got {labels}")
 
     # A mesh without volume: the library's message as an error report, Blender still running.
     bpy.ops.mesh.primitive_plane_add()
