@@ -372,7 +372,7 @@ TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
   const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
   const Mesh m = to_mesh(soup);
   const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values(), CGAL_ext::internal::read_signature_settings(CGAL::parameters::default_values()));
-  const auto dual = dual_graph_for(m, r.geometry, CGAL::parameters::default_values());
+  const auto dual = dual_graph_for(m, *r.geometry, CGAL::parameters::default_values());
   const std::size_t n = dual.number_of_faces();
   // Limb 1 already a part; judged: the first half of limb 2's faces by index (an arbitrary
   // piece, not a clean cut) and the whole of limb 3.
@@ -916,13 +916,13 @@ TEST(Segmentation, ZeroSignatureFacesDoNotBreakTheDecomposition)
   const auto r = CGAL_ext::internal::compute_poisson_signature(m, CGAL::parameters::default_values(), CGAL_ext::internal::read_signature_settings(CGAL::parameters::default_values()));
   std::vector<double> signature;
   for(auto f : m.faces()) signature.push_back(soup.labels[f.idx()] == 2 ? 0.0 : r.face_signature[f.idx()]);
-  const auto dual = dual_graph_for(m, r.geometry, CGAL::parameters::default_values());
+  const auto dual = dual_graph_for(m, *r.geometry, CGAL::parameters::default_values());
   const std::vector<char> all(signature.size(), 1);
   std::vector<int> label;
   CGAL_ext::internal::Decomposition_parameters p;
   // The default core face (Eq. 10's lands on a junction spike of these shapes, see the README).
   p.core_face = CGAL_ext::internal::deepest_voxel_core(
-                    dual, r.geometry, r.grid, r.solution.potential,
+                    dual, *r.geometry, r.grid, r.solution.potential,
                     CGAL_ext::internal::voxel_regions(r.grid, r.solution.potential), CGAL_ext::defaults::signature_ring,
                     signature, all)
                     .face;

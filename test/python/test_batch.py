@@ -34,6 +34,16 @@ def meshes(tmp_path_factory):
     return files
 
 
+@pytest.fixture(scope="module")
+def tool_batch(meshes, tmp_path_factory):
+    """The tool's own batch on the 12 meshes: the outputs and summary to match."""
+    out = tmp_path_factory.mktemp("tool")
+    r = subprocess.run([TOOL, "--output-dir", str(out), "--formats", "seg,hierarchy", "--jobs", "2", "--threads", "1",
+                        *meshes], capture_output=True, text=True)
+    assert r.returncode == 1  # broken.off
+    return out
+
+
 def summary_of(path):
     entries = [json.loads(l) for l in open(path)]
     for e in entries:
@@ -42,22 +52,18 @@ def summary_of(path):
     return entries
 
 
-def test_a_local_cluster_gives_the_tools_batch(meshes, tmp_path):
-    formats = "seg,hierarchy"
-    tool = subprocess.run([TOOL, "--output-dir", str(tmp_path / "tool"), "--formats", formats, "--jobs", "2",
-                           "--threads", "1", *meshes], capture_output=True, text=True)
-    assert tool.returncode == 1  # broken.off
+def test_a_local_cluster_gives_the_tools_batch(meshes, tool_batch, tmp_path):
     status = batch.main(["--output-dir", str(tmp_path / "dask"), "--workers", "2", "--threads", "1",
-                         "--formats", formats, *meshes])
+                         "--formats", "seg,hierarchy", *meshes])
     assert status == 1
-    ours, theirs = summary_of(tmp_path / "dask" / "summary.jsonl"), summary_of(tmp_path / "tool" / "summary.jsonl")
+    ours, theirs = summary_of(tmp_path / "dask" / "summary.jsonl"), summary_of(tool_batch / "summary.jsonl")
     assert [e["mesh"] for e in ours] == meshes
     assert ours == theirs
     assert [e["status"] for e in ours].count("ok") == 11 and ours[-1]["status"] == "error"
     for e in ours[:-1]:
         name = batch.mesh_name(e["mesh"])
         for suffix in (".seg", ".hierarchy.json"):
-            assert (tmp_path / "dask" / (name + suffix)).read_bytes() == (tmp_path / "tool" / (name + suffix)).read_bytes()
+            assert (tmp_path / "dask" / (name + suffix)).read_bytes() == (tool_batch / (name + suffix)).read_bytes()
     assert not (tmp_path / "dask" / "broken.seg").exists()
     assert not [f for f in os.listdir(tmp_path / "dask") if f.startswith(".task-")]
 
@@ -66,7 +72,18 @@ def start(*command, **kw):
     return subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True, **kw)
 
 
-def test_a_cluster_from_the_command_line_survives_a_killed_worker_and_resumes(meshes, tmp_path):
+def lines_in(path):
+    return path.read_text().count("\n") if path.exists() else 0
+
+
+def wait_for_lines(path, count, process):
+    for _ in range(2400):
+        if lines_in(path) >= count or process.poll() is not None:
+            return
+        time.sleep(0.025)
+
+
+def test_a_cluster_from_the_command_line_survives_a_killed_worker_and_resumes(meshes, tool_batch, tmp_path):
     scheduler_file = tmp_path / "scheduler.json"
     processes = [start("dask", "scheduler", "--scheduler-file", str(scheduler_file), "--port", "0",
                        "--dashboard-address", ":0", "--host", "127.0.0.1")]
@@ -81,25 +98,44 @@ def test_a_cluster_from_the_command_line_survives_a_killed_worker_and_resumes(me
         client = distributed.Client(address)
         client.wait_for_workers(2, timeout=120)
         client.close()
+        good = meshes[:-1]
+        command = [sys.executable, "-m", "poisson_segmentation.batch", "--scheduler", address, "--threads", "1"]
+
+        def check_all_done(out):
+            entries = summary_of(out / "summary.jsonl")
+            assert [e["mesh"] for e in entries] == good  # each once, in input order
+            assert all(e["status"] == "ok" for e in entries)
+            for m in good:
+                name = batch.mesh_name(m) + ".seg"
+                assert (out / name).read_bytes() == (tool_batch / name).read_bytes(), name
+
+        # A worker killed once the first mesh is done, with meshes in flight: the other finishes.
         out = tmp_path / "out"
-        run = subprocess.Popen([sys.executable, "-m", "poisson_segmentation.batch", "--scheduler", address,
-                                "--output-dir", str(out), "--threads", "1", *meshes[:-1]],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-        summary = out / "summary.jsonl"
-        for _ in range(1200):  # the first mesh done: kill a worker with meshes in flight
-            if summary.exists() and summary.read_text().count("\n") >= 1:
-                break
-            time.sleep(0.05)
+        run = subprocess.Popen(command + ["--output-dir", str(out), *good], stderr=subprocess.PIPE, text=True)
+        wait_for_lines(out / "summary.jsonl", 1, run)
         os.killpg(processes[1].pid, signal.SIGKILL)
-        stdout, stderr = run.communicate(timeout=600)
+        _, stderr = run.communicate(timeout=600)
         assert run.returncode == 0, stderr
-        entries = summary_of(summary)
-        assert [e["mesh"] for e in entries] == meshes[:-1] and all(e["status"] == "ok" for e in entries)
-        # Resumed: nothing to do, the same summary.
-        again = subprocess.run([sys.executable, "-m", "poisson_segmentation.batch", "--scheduler", address,
-                                "--output-dir", str(out), "--resume", *meshes[:-1]], capture_output=True, text=True)
+        check_all_done(out)
+        again = subprocess.run(command + ["--output-dir", str(out), "--resume", *good], capture_output=True, text=True)
         assert again.returncode == 0 and "resuming: 11 of 11 meshes done" in again.stderr
-        assert summary_of(summary) == entries
+        check_all_done(out)
+
+        # The client killed mid-batch: --resume does the rest and leaves the done meshes alone.
+        out = tmp_path / "resumed"
+        run = subprocess.Popen(command + ["--output-dir", str(out), *good], stderr=subprocess.DEVNULL)
+        wait_for_lines(out / "summary.jsonl", 3, run)
+        run.kill()
+        run.wait()
+        done = {e["mesh"]: os.stat(out / (batch.mesh_name(e["mesh"]) + ".seg")).st_mtime_ns
+                for e in summary_of(out / "summary.jsonl")}
+        assert 3 <= len(done) < len(good)
+        again = subprocess.run(command + ["--output-dir", str(out), "--resume", *good], capture_output=True, text=True)
+        assert again.returncode == 0, again.stderr
+        assert f"resuming: {len(done)} of 11 meshes done" in again.stderr
+        check_all_done(out)
+        for m, mtime in done.items():
+            assert os.stat(out / (batch.mesh_name(m) + ".seg")).st_mtime_ns == mtime, m
     finally:
         for p in processes:
             try:

@@ -108,8 +108,11 @@ def segment_one(tool, mesh, output_dir, formats, timeout, threads, cwd):
     if threads > 0:
         command += ["--threads", str(threads)]
     command.append(mesh)
+    # Dask's nanny gives its workers MALLOC_TRIM_THRESHOLD_=65536, which made the tool a third
+    # slower (malloc handing memory back to the kernel after every free): the tool's own malloc.
+    environment = {k: v for k, v in os.environ.items() if k != "MALLOC_TRIM_THRESHOLD_"}
     try:
-        run = subprocess.run(command, cwd=cwd, capture_output=True, text=True)
+        run = subprocess.run(command, cwd=cwd, capture_output=True, text=True, env=environment)
         lines = []
         if os.path.exists(scratch):
             with open(scratch) as f:
@@ -202,7 +205,12 @@ def run(meshes, output_dir, *, scheduler=None, workers=2, formats=("seg",), time
         if scheduler:
             client = Client(scheduler)
         else:
-            cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
+            # A task only waits for its tool: the workers' statistical profiler, sampling every
+            # 10 ms, would take CPU from the tools.
+            import dask
+
+            with dask.config.set({"distributed.worker.profile.enabled": False}):
+                cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=None)
             client = Client(cluster)
             # The machine's cores shared by the local workers, as the tool's --jobs shares them.
             threads = threads or max(1, (os.cpu_count() or 1) // workers)

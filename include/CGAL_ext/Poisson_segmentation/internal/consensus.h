@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <numeric>
 #include <sstream>
 #include <vector>
@@ -161,9 +162,9 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
   const auto start = std::chrono::steady_clock::now();
   // The grids differ only in the signature: the mesh's geometry, read in the same frame by each,
   // and so its dual graph are the same for all of them.
-  const Mesh_geometry geometry = signature_geometry(tm, np, signature_settings);
+  const auto geometry = std::make_shared<const Mesh_geometry>(signature_geometry(tm, np, signature_settings));
   const double seconds_geometry = seconds_since(start);
-  const Dual_graph dual = build_dual_graph(tm, geometry, np, settings.dual_graph);
+  const Dual_graph dual = build_dual_graph(tm, *geometry, np, settings.dual_graph);
   const double seconds_dual_graph = seconds_since(start) - seconds_geometry;
   // One grid per thread, each thread taking the next as it finishes one (the signature and the
   // decomposition are sequential), the finest first so that the threads end together. The
@@ -202,7 +203,7 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
       voters.push_back(i);
       labelings.push_back(grids[i].label);
     }
-  const std::vector<double> area = face_areas(main.geometry);
+  const std::vector<double> area = face_areas(*main.geometry);
   const std::size_t chosen = medoid_labeling(labelings, area);
   Grid_segmentation& g = grids[voters[chosen]];
   // The spread and a shallower answer's support are those of the grids' parts at its depth.

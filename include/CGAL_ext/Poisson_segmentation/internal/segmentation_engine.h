@@ -138,11 +138,11 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   const Stage_reporter report(s.verbose);
   auto start = std::chrono::steady_clock::now();
   Dual_graph built;
-  if(prebuilt == nullptr) built = build_dual_graph(tm, r.geometry, np, s.dual_graph);
+  if(prebuilt == nullptr) built = build_dual_graph(tm, *r.geometry, np, s.dual_graph);
   const Dual_graph& dual = prebuilt ? *prebuilt : built;
   const std::size_t n = dual.number_of_faces();
   std::vector<char> real_face(n);
-  for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry.faces[f].size() >= 3;
+  for(std::size_t f = 0; f < n; ++f) real_face[f] = r.geometry->faces[f].size() >= 3;
   std::vector<int> component;
   const std::size_t components = dual_connected_components(dual, component, real_face);
   stats.seconds_dual_graph = seconds_since(start);
@@ -163,7 +163,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   const bool use_regions = s.method == Segmentation_method::RECURSIVE_POISSON &&
                            s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
   const Voxel_regions regions = use_regions ? voxel_regions(r.grid, r.solution.potential) : Voxel_regions();
-  std::vector<std::size_t> local_face(components > 1 ? n : 0, n), local_vertex(components > 1 ? r.geometry.points.size() : 0);
+  std::vector<std::size_t> local_face(components > 1 ? n : 0, n), local_vertex(components > 1 ? r.geometry->points.size() : 0);
   Component_problem sub;
 
   std::vector<int> global(n, -1), local;
@@ -172,7 +172,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   std::size_t next_label = 0;
   for(std::size_t c : order) {
     const bool whole = components == 1;
-    if(!whole) extract_component(dual, r.geometry, r.face_signature, faces_of[c], local_face, local_vertex, sub);
+    if(!whole) extract_component(dual, *r.geometry, r.face_signature, faces_of[c], local_face, local_vertex, sub);
     const Dual_graph& cd = whole ? dual : sub.dual;
     std::vector<char> in_component(cd.number_of_faces(), whole ? 0 : 1);
     if(whole)
@@ -180,7 +180,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
     auto global_face = [&](std::size_t f) { return whole ? f : faces_of[c][f]; };
 
     std::vector<Decomposition_step> component_log;
-    const std::size_t k = segment_component(cd, whole ? r.geometry : sub.geometry, whole ? r.face_signature : sub.signature,
+    const std::size_t k = segment_component(cd, whole ? *r.geometry : sub.geometry, whole ? r.face_signature : sub.signature,
                                             in_component, faces_of[c].size(), r, regions, s, local, nodes, component_log,
                                             stats);
     stats.decomposition_steps += component_log.size();

@@ -23,6 +23,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,7 +33,8 @@ namespace internal {
 /// Everything the signature stage computes, for the library's later stages and the tools.
 struct Poisson_signature_result
 {
-  Mesh_geometry geometry;
+  /// Shared by the grids of a consensus: each would otherwise hold a copy of the mesh.
+  std::shared_ptr<const Mesh_geometry> geometry;
   Voxel_grid grid;
   Poisson_solution solution;
   std::vector<double> face_signature; // by face index, h^2 times grid units, h in the geometry's units
@@ -40,7 +42,7 @@ struct Poisson_signature_result
 
   /// The signature in the mesh's own units (`face_signature` is in the geometry's, which
   /// `normalize_scale` made of ordinary size): exact, a power of two.
-  double to_mesh_units() const { return std::ldexp(1.0, -2 * geometry.scale_exponent); }
+  double to_mesh_units() const { return std::ldexp(1.0, -2 * geometry->scale_exponent); }
   std::vector<double> mesh_unit_signature() const
   {
     std::vector<double> w = face_signature;
@@ -71,23 +73,24 @@ Mesh_geometry signature_geometry(const TriangleMesh& tm, const NamedParameters& 
 /// The signature on one grid (`s.resolution`) of `geometry`, which `signature_geometry` read.
 /// `seconds_geometry`, the time that took, is counted in the voxelization's.
 template <typename TriangleMesh, typename NamedParameters>
-Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedParameters& np, Mesh_geometry geometry,
+Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedParameters& np,
+                                           std::shared_ptr<const Mesh_geometry> geometry,
                                            const Signature_settings& s, double seconds_geometry = 0)
 {
   const Stage_reporter report(s.verbose);
   Poisson_signature_result r;
   auto start = std::chrono::steady_clock::now();
   r.geometry = std::move(geometry);
-  r.statistics.holes_closed = r.geometry.number_of_holes;
-  r.statistics.border_edges = r.geometry.number_of_border_edges;
+  r.statistics.holes_closed = r.geometry->number_of_holes;
+  r.statistics.border_edges = r.geometry->number_of_border_edges;
   {
     // The grid's size is known from the box alone: refuse it before allocating anything.
-    const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry.lo, r.geometry.hi, s.resolution);
+    const Voxel_grid::Dimensions d = Voxel_grid::dimensions(r.geometry->lo, r.geometry->hi, s.resolution);
     check_memory(estimated_solve_bytes(d.voxels, 0, s.solver), s.memory_limit,
                  "a grid of " + d.to_string() + " voxels");
   }
-  r.grid = Voxel_grid(r.geometry.lo, r.geometry.hi, s.resolution, s.max_voxels);
-  voxelize_with(s.voxelizer, tm, r.geometry, r.grid, np, s.threads);
+  r.grid = Voxel_grid(r.geometry->lo, r.geometry->hi, s.resolution, s.max_voxels);
+  voxelize_with(s.voxelizer, tm, *r.geometry, r.grid, np, s.threads);
   r.statistics.threads = s.threads;
   r.statistics.principal_frame = s.in_principal_frame;
   r.statistics.interpolated_signature = s.interpolated;
@@ -95,13 +98,13 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   r.statistics.seconds_voxelize = seconds_geometry + seconds_since(start);
   r.statistics.inside_voxels = r.grid.number_of_inside_voxels();
   for(int a = 0; a < 3; ++a) r.statistics.grid_size[a] = r.grid.size(a);
-  r.statistics.voxel_size = std::ldexp(r.grid.voxel_size(), -r.geometry.scale_exponent);
+  r.statistics.voxel_size = std::ldexp(r.grid.voxel_size(), -r.geometry->scale_exponent);
   if(r.statistics.inside_voxels == 0)
     throw Invalid_input_error("no voxel centre is inside the mesh (is it closed and of some thickness? "
                               "raise voxel_resolution)",
                               "voxel_resolution");
   report("voxelize: ", r.grid.size(0), "x", r.grid.size(1), "x", r.grid.size(2), " grid, h = ", r.grid.voxel_size(), ", ",
-         r.statistics.inside_voxels, " inside voxels, ", r.geometry.number_of_holes, " holes closed, ",
+         r.statistics.inside_voxels, " inside voxels, ", r.geometry->number_of_holes, " holes closed, ",
          r.statistics.seconds_voxelize, " s");
   r.statistics.estimated_bytes = estimated_solve_bytes(static_cast<double>(r.grid.number_of_voxels()),
                                                        static_cast<double>(r.statistics.inside_voxels), s.solver);
@@ -111,7 +114,7 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   start = std::chrono::steady_clock::now();
   std::vector<std::pair<std::size_t, double>> boundary_terms;
   if(s.surface_boundary)
-    boundary_terms = surface_boundary_terms(r.geometry, r.geometry.closed_triangles(), r.grid, s.threads);
+    boundary_terms = surface_boundary_terms(*r.geometry, r.geometry->closed_triangles(), r.grid, s.threads);
   r.solution = solve_poisson(r.grid, s.solver, s.tolerance, 20000, &boundary_terms);
   r.statistics.seconds_solve = seconds_since(start);
   r.statistics.solver_iterations = r.solution.iterations;
@@ -123,13 +126,13 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
 
   start = std::chrono::steady_clock::now();
   const std::vector<double> vertex_values =
-      s.interpolated ? interpolated_vertex_signature(r.geometry.points, r.grid, r.solution.potential, s.ring, s.threads)
-                     : vertex_signature(r.geometry.points, r.grid, r.solution.potential, s.ring);
-  r.face_signature = face_signature(r.geometry, vertex_values);
+      s.interpolated ? interpolated_vertex_signature(r.geometry->points, r.grid, r.solution.potential, s.ring, s.threads)
+                     : vertex_signature(r.geometry->points, r.grid, r.solution.potential, s.ring);
+  r.face_signature = face_signature(*r.geometry, vertex_values);
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();
   for(double& w : r.face_signature) w *= h2;
   for(std::size_t f = 0; f < r.face_signature.size(); ++f)
-    if(r.face_signature[f] == 0 && r.geometry.faces[f].size() >= 3) ++r.statistics.zero_signature_faces;
+    if(r.face_signature[f] == 0 && r.geometry->faces[f].size() >= 3) ++r.statistics.zero_signature_faces;
   report("signature: ", r.face_signature.size(), " faces, ", r.statistics.zero_signature_faces,
          " thinner than a voxel (signature 0), ", seconds_since(start), " s");
   r.statistics.seconds_signature = seconds_since(start);
@@ -142,7 +145,7 @@ Poisson_signature_result compute_poisson_signature(const TriangleMesh& tm, const
                                                    const Signature_settings& s)
 {
   const auto start = std::chrono::steady_clock::now();
-  Mesh_geometry geometry = signature_geometry(tm, np, s);
+  auto geometry = std::make_shared<const Mesh_geometry>(signature_geometry(tm, np, s));
   return signature_on_grid(tm, np, std::move(geometry), s, seconds_since(start));
 }
 
