@@ -132,7 +132,6 @@ inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std
   return best;
 }
 
-
 /// Why a branch cannot be a part, whatever its cut: its path's w_diff below the exit threshold,
 /// a split with an empty class, or more faces than the largest part fraction allows (the core
 /// is never in it: Geod(f_far, f_core) = Geod(f_far, f_p) + Geod(f_p, f_core)); null if none.
