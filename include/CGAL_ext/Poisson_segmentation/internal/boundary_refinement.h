@@ -23,7 +23,6 @@
 namespace CGAL_ext {
 namespace internal {
 
-
 // cost(i, j) = eta (1 - cos alpha_ij), eta = 1 on concave and `convex_weight` on convex edges.
 // With `denoised`, the lesser of that cost on the mesh and on the denoised surface: noise folds
 // the mesh's edges, and the denoised surface spreads a sharp crease over its neighbours (on its

@@ -33,8 +33,6 @@
 namespace CGAL_ext {
 namespace internal {
 
-
-
 // One connected component as a problem of its own: faces and vertices renumbered in their
 // order, the dual graph's edges kept in their order.
 struct Component_problem

@@ -51,8 +51,6 @@ struct Poisson_signature_result
   }
 };
 
-
-
 /// The mesh's geometry as every grid reads it: holes counted (an open mesh is refused unless
 /// `close_holes`), scaled by a power of two to a size of about 1, moved to the shape's principal
 /// frame unless asked otherwise.
