@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The segmentation's engine: the named parameters read and checked once, then every connected
+// The segmentation's engine: with the settings read once (`settings.h`), every connected
 // component decomposed (paper section 5), refined (section 6) and cleaned up on its own.
 
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_SEGMENTATION_ENGINE_H
