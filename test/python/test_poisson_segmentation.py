@@ -68,6 +68,21 @@ def test_any_thread_count_gives_the_same_labels(torso):
         np.testing.assert_array_equal(labels, expected)
 
 
+def test_defaults_and_part_colours_are_the_tools(torso):
+    path, expected = torso
+    v, f = ps.read(str(path))
+    d = ps.defaults()
+    assert set(d) == {"voxel_resolution", "exit_threshold", "max_depth", "consensus_grids", "threads", "refine_boundaries"}
+    np.testing.assert_array_equal(ps.segment(v, f, **d), expected)  # the defaults as a front end shows them
+    # The tool's PLY (ASCII): each face "3 i j k r g b part quality", coloured as part_colour says.
+    lines = path.read_text().split("\n")
+    end = lines.index("end_header")
+    nv = int(next(l for l in lines if l.startswith("element vertex")).split()[2])
+    for line in lines[end + 1 + nv : end + 1 + nv + len(f)]:
+        words = line.split()
+        assert tuple(int(x) for x in words[-5:-2]) == tuple(ps.part_colour(int(words[-2])))
+
+
 def test_any_numeric_dtype_and_plain_lists(torso):
     v, f = ps.read(str(torso[0]))
     reference = ps.segment(v, f)

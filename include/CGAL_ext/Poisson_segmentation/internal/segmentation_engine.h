@@ -112,7 +112,7 @@ inline std::size_t segment_component(const Dual_graph& d, const Mesh_geometry& g
   }
   // The core face and, with the package's core selection, the core region around it.
   const Core_choice core = s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL
-                               ? deepest_voxel_core(d, g, r.grid, r.solution.potential, regions, s.ring, signature,
+                               ? deepest_voxel_core(d, g, r.grid, r.solution.potential, regions, s.signature.ring, signature,
                                                     in_component, s.core_region_slack)
                                : Core_choice{max_signature_face(signature, in_component), {}};
   std::vector<double> w_diff;

@@ -169,7 +169,6 @@ struct Segmentation_settings
   double part_exit_threshold = defaults::part_exit_threshold;
   bool refine = defaults::refine_boundaries;
   Refinement_parameters refinement;
-  int ring = defaults::signature_ring;
   double gorelick_fraction = defaults::gorelick_fraction;
   int consensus_grids = defaults::consensus_grids;
   bool verbose = defaults::verbose;
@@ -213,7 +212,6 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
   dp.refinement = rp; // the crease test refines each cut it judges
   s.core_selection = setting(get_parameter(np, internal_np::core_face_selection),
                                       defaults::core_face_selection_for(dp.strategy));
-  s.ring = setting(get_parameter(np, internal_np::signature_ring), defaults::signature_ring);
   s.gorelick_fraction = setting(get_parameter(np, internal_np::gorelick_fraction), defaults::gorelick_fraction);
   s.consensus_grids =
       setting(get_parameter(np, internal_np::consensus_grids), defaults::consensus_grids_for(dp.strategy));
