@@ -4,6 +4,8 @@
 //
 //   bench_stages [--benchmark_filter=...]      (meshes from $MESH_DIR or the build's data/meshes)
 
+#include <tools/parameter_options.h>
+
 #include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
 #include <CGAL_ext/Poisson_segmentation/voxelize.h>
@@ -21,6 +23,7 @@
 #include <map>
 #include <new>
 #include <string>
+#include <vector>
 
 // Heap accounting: the live and the peak number of bytes allocated through operator new.
 static std::atomic<std::size_t> live_bytes{0}, peak_bytes{0};
@@ -114,16 +117,18 @@ void register_all()
   using CGAL_ext::Voxelizer;
   for(const std::string name : {"elephant.off", "armadillo.off"}) {
     const std::string stem = name.substr(0, name.find('.'));
-    for(const auto& v : {std::make_pair("aabb", Voxelizer::AABB_RAY_PARITY), std::make_pair("zbuffer", Voxelizer::Z_BUFFER),
-                         std::make_pair("side_of_mesh", Voxelizer::SIDE_OF_TRIANGLE_MESH)})
-      benchmark::RegisterBenchmark(("voxelize/" + stem + "/" + v.first).c_str(), voxelize, name, v.second)
+    // The spellings of the tool's --voxelizer and --solver.
+    const std::vector<std::string>& voxelizers = tools::find_parameter_option("voxelizer")->choices;
+    for(std::size_t v = 0; v < voxelizers.size(); ++v)
+      benchmark::RegisterBenchmark(("voxelize/" + stem + "/" + voxelizers[v]).c_str(), voxelize, name,
+                                   static_cast<Voxelizer>(v))
           ->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
-    for(const auto& s : {std::make_pair("multigrid", Poisson_solver::MULTIGRID),
-                         std::make_pair("cg", Poisson_solver::CONJUGATE_GRADIENT)})
-      benchmark::RegisterBenchmark(("solve/" + stem + "/" + s.first).c_str(), solve, name, s.second)
+    const std::vector<std::string>& solvers = tools::find_parameter_option("poisson_solver")->choices;
+    for(const Poisson_solver s : {Poisson_solver::MULTIGRID, Poisson_solver::CONJUGATE_GRADIENT})
+      benchmark::RegisterBenchmark(("solve/" + stem + "/" + solvers[static_cast<std::size_t>(s)]).c_str(), solve, name, s)
           ->Arg(64)->Arg(128)->Arg(256)->Unit(benchmark::kMillisecond);
     // Sparse Cholesky's fill-in grows fast: 16 s for the elephant at 128, minutes beyond.
-    auto* cholesky = benchmark::RegisterBenchmark(("solve/" + stem + "/cholesky").c_str(), solve, name, Poisson_solver::CHOLESKY)
+    auto* cholesky = benchmark::RegisterBenchmark(("solve/" + stem + "/" + solvers[static_cast<std::size_t>(Poisson_solver::CHOLESKY)]).c_str(), solve, name, Poisson_solver::CHOLESKY)
         ->Arg(64)->Unit(benchmark::kMillisecond)->Iterations(1);
     if(stem == "elephant") cholesky->Arg(128);
     benchmark::RegisterBenchmark(("signature/" + stem).c_str(), signature, name)

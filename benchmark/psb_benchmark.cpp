@@ -5,6 +5,7 @@
 //
 //   psb_benchmark --psb DIR [options]          (psb_benchmark --help)
 
+#include <tools/command_line.h>
 #include <tools/input_mesh.h>
 #include <tools/output_files.h>
 #include <tools/per_face_files.h>
@@ -34,33 +35,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const char* const usage_text =
-    "usage: psb_benchmark --psb DIR [options]\n"
-    "\n"
+const char* const description =
     "DIR is an unpacked benchmark (<id>.off and Benchmark/<id>/<id>_<k>.seg) or the folder of the\n"
     "archives (off/*.tar.xz, seg/*.tar.xz, MANIFEST.tsv), which is unpacked into --cache.\n"
-    "\n"
-    "  --methods LIST        comma-separated, from: poisson (ours, defaults), paper (the paper's\n"
-    "                        strategy), gorelick (60% baseline), sdf (CGAL's SDF segmentation at its\n"
-    "                        defaults), sdf-k (SDF with the benchmark's segment count per model:\n"
-    "                        ours has no target count, its parts come from the exit test),\n"
-    "                        one-segment, human (each human segmentation against the others)\n"
-    "                        (default poisson,paper,gorelick,sdf,one-segment,human)\n"
-    "  --categories LIST     only these categories (default all)\n"
-    "  --per-category N      at most N meshes per category (default all)\n"
-    "  --skip-per-category N leave out the first N meshes of each category (a validation split)\n"
-    "  --jobs N              meshes in parallel (default 1, for honest times)\n"
-    "  --markdown FILE       per-category tables and the headline, Markdown\n"
-    "  --csv FILE            per-category rows, CSV\n"
-    "  --per-mesh FILE       per-mesh rows, CSV\n"
-    "  --cache DIR           where archives are unpacked (default ./psb-data)\n"
-    "  --manifest FILE       MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)\n"
-    "  --resolution N, --exit-threshold T, --min-part-size F, --band B, --no-refine,\n"
-    "  --max-part-fraction F, --edge-length-weighting, --last-high-peak,\n"
-    "  --core max-signature|deepest-voxel, --stump-ratio R, --mesh-axes, --voxel-maximum,\n"
-    "  --depth N, --part-exit-threshold T, --core-region-slack S, --grids N,\n"
-    "  --cut-window W, --concave-share S\n"
-    "                        parameters of poisson and paper (defaults: the library's)\n";
+    "The library's parameters below set poisson, paper and gorelick (defaults: the library's).";
 
 const std::vector<std::string> psb_categories = {"Human", "Cup",   "Glasses",   "Airplane", "Ant",  "Chair", "Octopus",
                                                  "Table", "Teddy", "Hand",      "Plier",    "Fish", "Bird",  "Spring",
@@ -72,21 +50,7 @@ struct Options
   std::vector<std::string> methods = {"poisson", "paper", "gorelick", "sdf", "one-segment", "human"};
   std::vector<std::string> categories;
   int per_category = 0, skip_per_category = 0, jobs = 1;
-  int resolution = CGAL_ext::defaults::voxel_resolution;
-  std::optional<double> exit_threshold; // unset: the strategy's default
-  double min_part_size = CGAL_ext::defaults::min_part_size, band = CGAL_ext::defaults::refinement_band;
-  double max_part_fraction = CGAL_ext::defaults::max_part_fraction;
-  bool refine = CGAL_ext::defaults::refine_boundaries, mesh_axes = false;
-  bool voxel_maximum = false;
-  bool edge_length_weighting = CGAL_ext::defaults::refinement_edge_length_weighting, last_high = false;
-  std::string core; // empty: the strategy's default
-  double stump_ratio = CGAL_ext::defaults::stump_boundary_ratio;
-  std::optional<int> depth; // unset: the strategy's default
-  double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
-  double core_region_slack = CGAL_ext::defaults::core_region_slack;
-  std::optional<int> grids; // unset: the strategy's default
-  double cut_window = CGAL_ext::defaults::cut_window;
-  double concave_share = CGAL_ext::defaults::concave_cut_share;
+  tools::Parameter_values parameters; // of poisson, paper and gorelick; unset: the library's default
 };
 
 std::vector<std::string> split(const std::string& s, char sep)
@@ -144,32 +108,12 @@ Score run_method(const Options& o, const std::string& method, const Model& m, to
   }
   if(method == "poisson" || method == "paper" || method == "gorelick") {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:psb_label", 0).first;
-    const auto strategy = method == "paper" ? CGAL_ext::Decomposition_strategy::PAPER
-                                            : CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
-    // Unset optionals: the library's defaults, the strategy's where they depend on it.
-    const std::optional<CGAL_ext::Core_face_selection> core =
-        o.core == "max-signature"   ? std::optional(CGAL_ext::Core_face_selection::MAX_SIGNATURE)
-        : o.core == "deepest-voxel" ? std::optional(CGAL_ext::Core_face_selection::NEAREST_TO_DEEPEST_VOXEL)
-                                    : std::nullopt;
-    const auto unless = [](bool flag) { return flag ? std::optional<bool>(false) : std::nullopt; };
-    CGAL_ext::poisson_segmentation(
-        in.mesh, label_map,
-        P::voxel_resolution(o.resolution) |
-            P::experimental::principal_frame(unless(o.mesh_axes)) |
-            P::experimental::interpolated_signature(unless(o.voxel_maximum)) |
-            P::segmentation_method(method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
-                                                        : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
-            P::decomposition_strategy(strategy) |
-            P::exit_threshold(o.exit_threshold) |
-            P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
-            P::experimental::max_part_fraction(o.max_part_fraction) | P::experimental::refinement_edge_length_weighting(o.edge_length_weighting) |
-            P::experimental::core_face_selection(core) |
-            P::experimental::stump_boundary_ratio(o.stump_ratio) |
-            P::max_depth(o.depth) |
-            P::experimental::part_exit_threshold(o.part_exit_threshold) | P::experimental::core_region_slack(o.core_region_slack) |
-            P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
-            P::consensus_grids(o.grids) |
-            P::experimental::peak_face_rule(o.last_high ? CGAL_ext::Peak_face_rule::LAST_HIGH : CGAL_ext::defaults::peak_face_rule));
+    // Unset: the library's defaults, the strategy's where they depend on it.
+    tools::Parameter_values v = o.parameters;
+    v.decomposition_strategy = method == "paper" ? CGAL_ext::Decomposition_strategy::PAPER
+                                                 : CGAL_ext::Decomposition_strategy::ALL_BRANCHES;
+    if(method == "gorelick") v.segmentation_method = CGAL_ext::Segmentation_method::GORELICK;
+    CGAL_ext::poisson_segmentation(in.mesh, label_map, tools::named_parameters(v));
     for(Face f : in.mesh.faces()) labels[f.idx()] = label_map[f];
     in.mesh.remove_property_map(label_map);
   } else if(method == "sdf" || method == "sdf-k") {
@@ -201,51 +145,49 @@ std::string fmt(double v, int precision = 3)
   return s.str();
 }
 
-// The command line; throws on a bad one. `--help` prints the usage and exits.
+// The command line; throws `tools::Option_error` on a bad one. `--help` prints the usage and exits.
 Options parse_options(int argc, char** argv)
 {
   Options o;
-  for(int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    auto value = [&]() -> std::string {
-      if(i + 1 >= argc) throw std::runtime_error(a + " needs a value");
-      return argv[++i];
+  CLI::App app(description, "psb_benchmark");
+  tools::prepare_command_line(app, "usage: psb_benchmark --psb DIR [options]");
+  const auto list = [](std::vector<std::string>& target) {
+    return [&target](const std::string& text) { target = split(text, ','); };
+  };
+  const auto whole = [](int& target, int lo, const char* flag) {
+    return [&target, lo, flag](const std::string& text) {
+      target = static_cast<int>(tools::number_from_text(text, true, lo, 1 << 30, false, false, flag));
     };
-    if(a == "--help") {
-      std::cout << usage_text;
-      std::exit(0);
-    } else if(a == "--psb") o.psb = value();
-    else if(a == "--cache") o.cache = value();
-    else if(a == "--manifest") o.manifest = value();
-    else if(a == "--markdown") o.markdown = value();
-    else if(a == "--csv") o.csv = value();
-    else if(a == "--per-mesh") o.per_mesh = value();
-    else if(a == "--methods") o.methods = split(value(), ',');
-    else if(a == "--categories") o.categories = split(value(), ',');
-    else if(a == "--per-category") o.per_category = std::stoi(value());
-    else if(a == "--skip-per-category") o.skip_per_category = std::stoi(value());
-    else if(a == "--jobs") o.jobs = std::max(1, std::stoi(value()));
-    else if(a == "--resolution") o.resolution = std::stoi(value());
-    else if(a == "--exit-threshold") o.exit_threshold = std::stod(value());
-    else if(a == "--min-part-size") o.min_part_size = std::stod(value());
-    else if(a == "--band") o.band = std::stod(value());
-    else if(a == "--max-part-fraction") o.max_part_fraction = std::stod(value());
-    else if(a == "--no-refine") o.refine = false;
-    else if(a == "--mesh-axes") o.mesh_axes = true;
-    else if(a == "--voxel-maximum") o.voxel_maximum = true;
-    else if(a == "--edge-length-weighting") o.edge_length_weighting = true;
-    else if(a == "--core") o.core = value();
-    else if(a == "--stump-ratio") o.stump_ratio = std::stod(value());
-    else if(a == "--last-high-peak") o.last_high = true;
-    else if(a == "--depth") o.depth = std::stoi(value());
-    else if(a == "--part-exit-threshold") o.part_exit_threshold = std::stod(value());
-    else if(a == "--core-region-slack") o.core_region_slack = std::stod(value());
-    else if(a == "--grids") o.grids = std::stoi(value());
-    else if(a == "--cut-window") o.cut_window = std::stod(value());
-    else if(a == "--concave-share") o.concave_share = std::stod(value());
-    else throw std::runtime_error("unknown option " + a);
-  }
-  if(o.psb.empty()) throw std::runtime_error("--psb DIR is required");
+  };
+  app.add_option("--psb", o.psb, "the benchmark (required)")->type_name("DIR")->required();
+  app.add_option_function<std::string>("--methods", list(o.methods),
+                                       "comma-separated, from: poisson (ours, defaults), paper (the paper's\n"
+                                       "strategy), gorelick (60% baseline), sdf (CGAL's SDF segmentation at its\n"
+                                       "defaults), sdf-k (SDF with the benchmark's segment count per model:\n"
+                                       "ours has no target count, its parts come from the exit test),\n"
+                                       "one-segment, human (each human segmentation against the others)\n"
+                                       "(default poisson,paper,gorelick,sdf,one-segment,human)")
+      ->type_name("LIST");
+  app.add_option_function<std::string>("--categories", list(o.categories), "only these categories (default all)")
+      ->type_name("LIST");
+  app.add_option_function<std::string>("--per-category", whole(o.per_category, 0, "--per-category"),
+                                       "at most N meshes per category (default all)")
+      ->type_name("N");
+  app.add_option_function<std::string>("--skip-per-category", whole(o.skip_per_category, 0, "--skip-per-category"),
+                                       "leave out the first N meshes of each category (a validation split)")
+      ->type_name("N");
+  app.add_option_function<std::string>("--jobs", whole(o.jobs, 1, "--jobs"),
+                                       "meshes in parallel (default 1, for honest times)")
+      ->type_name("N");
+  app.add_option("--markdown", o.markdown, "per-category tables and the headline, Markdown")->type_name("FILE");
+  app.add_option("--csv", o.csv, "per-category rows, CSV")->type_name("FILE");
+  app.add_option("--per-mesh", o.per_mesh, "per-mesh rows, CSV")->type_name("FILE");
+  app.add_option("--cache", o.cache, "where archives are unpacked (default ./psb-data)")->type_name("DIR");
+  app.add_option("--manifest", o.manifest, "MANIFEST.tsv (default: DIR/MANIFEST.tsv or DIR/../MANIFEST.tsv)")
+      ->type_name("FILE");
+  for(const char* group : {"segmentation", "signature", "input", "experimental"})
+    tools::add_parameter_options(app, o.parameters, tools::BENCHMARK, group, std::string("parameters: ") + group);
+  tools::parse_command_line(app, argc, argv);
   return o;
 }
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# The manual builds (Doxygen, the `doc` target), shows its figures, and documents every named
-# parameter of the public functions. Usage: manual_test.sh BUILD_DIR SOURCE_DIR
+# The manual builds (Doxygen, the `doc` target), shows its figures, documents every named
+# parameter of the public functions, and lists the tool's options as its --help does. Usage: manual_test.sh BUILD_DIR SOURCE_DIR
 set -euo pipefail
 build=$1
 source=$2
@@ -28,5 +28,12 @@ done
 for f in poisson_segmentation poisson_shape_signature voxelize; do
   grep -q "$f" "$reference" || { echo "FAIL: $f not in the reference"; fail=1; }
 done
-[ "$fail" -eq 0 ] && echo "manual: $(ls "$source"/doc/figures/*.png | wc -l) figures, every named parameter documented"
+# The tool's option list in the manual is its --help, word for word.
+documented=$(awk '/^## poisson_segment/ {section = 1} section && /^```/ {if(inside) exit; inside = 1; next} inside' "$source/doc/tool.md")
+if [ "$documented" != "$("$build/bin/poisson_segment" --help)" ]; then
+  echo "FAIL: doc/tool.md's option list is not poisson_segment --help:"
+  diff <(echo "$documented") <("$build/bin/poisson_segment" --help) | head -20 || true
+  fail=1
+fi
+[ "$fail" -eq 0 ] && echo "manual: $(ls "$source"/doc/figures/*.png | wc -l) figures, every named parameter documented, the tool's --help"
 exit "$fail"

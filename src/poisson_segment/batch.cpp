@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <new>
 #include <sstream>
 #include <string>
@@ -69,8 +70,9 @@ Options options_for(const Options& o, const std::string& mesh)
   namespace fs = std::filesystem;
   Options one = o;
   one.mesh = mesh;
-  one.memory_limit = o.memory_limit / o.jobs; // the jobs share the machine
-  if(one.threads < 0) one.threads = static_cast<int>((std::max)(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(o.jobs)));
+  one.parameters.memory_limit = o.memory_limit() / o.jobs; // the jobs share the machine
+  if(!one.parameters.threads)
+    one.parameters.threads = static_cast<int>((std::max)(1u, std::thread::hardware_concurrency() / static_cast<unsigned>(o.jobs)));
   const std::string base = (fs::path(o.output_dir) / tools::mesh_name(mesh)).string();
   if(o.formats.count("seg")) one.seg_file = base + ".seg";
   if(o.formats.count("ply")) one.ply_file = base + ".ply";
@@ -109,10 +111,10 @@ std::map<std::string, std::string> finished_meshes(const Options& o, const std::
   std::map<std::string, std::string> finished;
   std::ifstream in(summary);
   for(std::string line; std::getline(in, line);) {
-    std::string mesh, status;
-    if(!tools::is_complete_json_object(line) || !tools::json_string_field(line, "mesh", mesh) ||
-       !tools::json_string_field(line, "status", status) || status != "ok")
+    const std::optional<nlohmann::json> object = tools::parse_json_object(line);
+    if(!object || !object->contains("mesh") || !(*object)["mesh"].is_string() || object->value("status", "") != "ok")
       continue;
+    const std::string mesh = (*object)["mesh"].get<std::string>();
     const Options one = options_for(o, mesh);
     std::error_code ec;
     bool outputs_complete = one.parts_dir.empty() || fs::is_directory(one.parts_dir, ec);
@@ -151,7 +153,7 @@ std::string segment_in_child(const Options& one)
   } catch(const std::bad_alloc&) {
     failure = "out of memory (lower --resolution)";
   } catch(const std::exception& e) {
-    failure = message_with_flag(e);
+    failure = tools::message_with_flag(e);
   }
   return join(tools::Json_object().add("mesh", one.mesh).add("status", "error").add("error", failure).str(), failure, "");
 }

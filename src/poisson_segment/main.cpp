@@ -32,7 +32,7 @@ int main(int argc, char** argv)
   } catch(const std::bad_alloc&) {
     std::cerr << "poisson_segment: out of memory (lower --resolution)\n";
   } catch(const std::exception& e) {
-    std::cerr << "poisson_segment: " << message_with_flag(e) << '\n';
+    std::cerr << "poisson_segment: " << tools::message_with_flag(e) << '\n';
   }
   return 1;
 }

@@ -25,19 +25,12 @@ namespace poisson_segment {
 Mesh_result segment_mesh(const Options& o)
 {
   const tools::Stopwatch clock;
-  tools::Input_mesh in = o.mesh.empty() ? tools::generated_input_mesh() : tools::read_input_mesh(o.mesh, o.memory_limit);
+  tools::Input_mesh in = o.mesh.empty() ? tools::generated_input_mesh() : tools::read_input_mesh(o.mesh, o.memory_limit());
   Mesh_result result;
   result.seconds_read = clock.seconds();
   using Face = tools::Mesh::Face_index;
   namespace P = CGAL_ext::parameters;
-  const auto signature_np = P::voxel_resolution(o.resolution) | P::experimental::voxelizer(o.voxelizer) | P::experimental::poisson_solver(o.solver) |
-                            P::experimental::solver_tolerance(o.tolerance) | P::experimental::signature_ring(o.ring) |
-                            P::experimental::principal_frame(flag_if(o.mesh_axes, false)) |
-                            P::experimental::interpolated_signature(flag_if(o.voxel_maximum, false)) |
-                            P::experimental::surface_boundary(flag_if(o.surface_boundary, true)) |
-                            P::close_holes(!o.refuse_open) | P::memory_limit(o.memory_limit) | P::verbose(o.verbose) |
-                            P::threads(o.threads < 0 ? std::nullopt : std::optional<int>(o.threads)) |
-                            P::decomposition_strategy(o.strategy); // the signature's defaults follow it
+  const auto np = tools::named_parameters(o.parameters) | P::verbose(o.verbose);
 
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
@@ -49,21 +42,13 @@ Mesh_result segment_mesh(const Options& o)
   if(with_signature) {
     auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
     if(o.signature_only || o.method == "sdf") {
-      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_np | P::statistics(&stats.signature));
+      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, np | P::statistics(&stats.signature));
     } else {
       auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
-      result.parts = CGAL_ext::poisson_segmentation(
-          in.mesh, label_map,
-          signature_np |
-              P::segmentation_method(o.method == "gorelick" ? CGAL_ext::Segmentation_method::GORELICK
-                                                            : CGAL_ext::Segmentation_method::RECURSIVE_POISSON) |
-              P::decomposition_strategy(o.strategy) | P::exit_threshold(o.exit_threshold) |
-              P::experimental::min_part_size(o.min_part_size) | P::refine_boundaries(o.refine) | P::experimental::refinement_band(o.band) |
-              P::max_depth(o.depth) | P::experimental::part_exit_threshold(o.part_exit_threshold) |
-              P::experimental::core_region_slack(o.core_region_slack) | P::consensus_grids(o.grids) |
-              P::experimental::cut_window(o.cut_window) | P::experimental::concave_cut_share(o.concave_share) |
-              P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats) |
-              P::signature_map(signature_map));
+      result.parts = CGAL_ext::poisson_segmentation(in.mesh, label_map,
+                                                    np | P::segmentation_hierarchy(&result.hierarchy) |
+                                                        P::segmentation_statistics(&stats) |
+                                                        P::signature_map(signature_map));
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];

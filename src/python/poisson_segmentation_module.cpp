@@ -6,6 +6,7 @@
 
 #include <tools/input_mesh.h>
 #include <tools/mesh_readers.h>
+#include <tools/parameter_options.h>
 
 #include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/poisson_segmentation.h>
@@ -24,72 +25,13 @@ namespace py = pybind11;
 
 namespace {
 
-// The library's parameters as Python passes them; unset optionals take the library's defaults
-// (for some of them, the strategy's).
+// The library's parameters as Python passes them, by the table's names (`tools/parameter_options.h`);
+// unset ones take the library's defaults (for some of them, the strategy's).
 struct Parameters
 {
-  int voxel_resolution = CGAL_ext::defaults::voxel_resolution;
-  std::string voxelizer = "aabb";
-  std::string poisson_solver = "multigrid";
-  double solver_tolerance = CGAL_ext::defaults::solver_tolerance;
-  int signature_ring = CGAL_ext::defaults::signature_ring;
-  std::optional<bool> principal_frame, interpolated_signature, surface_boundary;
-  bool close_holes = CGAL_ext::defaults::close_holes;
-  std::optional<double> memory_limit;
-  int threads = CGAL_ext::defaults::threads;
-  std::string segmentation_method = "recursive_poisson";
-  std::string decomposition_strategy = "all_branches";
-  std::optional<double> exit_threshold;
-  std::optional<int> max_depth;
-  std::optional<int> consensus_grids;
-  double part_exit_threshold = CGAL_ext::defaults::part_exit_threshold;
-  double core_region_slack = CGAL_ext::defaults::core_region_slack;
-  double cut_window = CGAL_ext::defaults::cut_window;
-  double concave_cut_share = CGAL_ext::defaults::concave_cut_share;
-  double min_part_size = CGAL_ext::defaults::min_part_size;
-  bool refine_boundaries = CGAL_ext::defaults::refine_boundaries;
-  double refinement_band = CGAL_ext::defaults::refinement_band;
+  tools::Parameter_values values;
   bool verbose = false;
 };
-
-template <typename Value>
-Value choice(const std::string& parameter, const std::string& name, const std::vector<std::pair<std::string, Value>>& choices)
-{
-  std::string names;
-  for(std::size_t i = 0; i < choices.size(); ++i) {
-    if(choices[i].first == name) return choices[i].second;
-    names += (i == 0 ? "'" : "', '") + choices[i].first;
-  }
-  throw py::value_error(parameter + " takes " + names + "', got '" + name + "'");
-}
-
-CGAL_ext::Decomposition_strategy strategy(const Parameters& p)
-{
-  return choice<CGAL_ext::Decomposition_strategy>("decomposition_strategy", p.decomposition_strategy,
-                                                  {{"all_branches", CGAL_ext::Decomposition_strategy::ALL_BRANCHES},
-                                                   {"paper", CGAL_ext::Decomposition_strategy::PAPER}});
-}
-
-// The named parameters of the signature, shared by both calls.
-auto signature_parameters(const Parameters& p, CGAL_ext::Poisson_signature_statistics* statistics)
-{
-  namespace P = CGAL_ext::parameters;
-  return P::voxel_resolution(p.voxel_resolution) |
-         P::experimental::voxelizer(choice<CGAL_ext::Voxelizer>("voxelizer", p.voxelizer,
-                                                  {{"aabb", CGAL_ext::Voxelizer::AABB_RAY_PARITY},
-                                                   {"zbuffer", CGAL_ext::Voxelizer::Z_BUFFER},
-                                                   {"side_of_mesh", CGAL_ext::Voxelizer::SIDE_OF_TRIANGLE_MESH}})) |
-         P::experimental::poisson_solver(choice<CGAL_ext::Poisson_solver>("poisson_solver", p.poisson_solver,
-                                                            {{"multigrid", CGAL_ext::Poisson_solver::MULTIGRID},
-                                                             {"cg", CGAL_ext::Poisson_solver::CONJUGATE_GRADIENT},
-                                                             {"cholesky", CGAL_ext::Poisson_solver::CHOLESKY}})) |
-         P::experimental::solver_tolerance(p.solver_tolerance) | P::experimental::signature_ring(p.signature_ring) |
-         P::experimental::principal_frame(p.principal_frame) |
-         P::experimental::interpolated_signature(p.interpolated_signature) |
-         P::experimental::surface_boundary(p.surface_boundary) | P::close_holes(p.close_holes) |
-         P::memory_limit(p.memory_limit) | P::threads(p.threads) | P::verbose(p.verbose) |
-         P::decomposition_strategy(strategy(p)) | P::statistics(statistics); // unset optionals: the strategy's defaults
-}
 
 // Vertices (n, 3) of any real type and faces (m, 3) of any integer type, or a sequence of
 // index sequences (polygons), as the tool's input mesh.
@@ -182,10 +124,6 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
 {
   namespace P = CGAL_ext::parameters;
   tools::Input_mesh in = input_mesh(vertices, faces);
-  const CGAL_ext::Segmentation_method method = choice<CGAL_ext::Segmentation_method>(
-      "segmentation_method", p.segmentation_method,
-      {{"recursive_poisson", CGAL_ext::Segmentation_method::RECURSIVE_POISSON},
-       {"gorelick", CGAL_ext::Segmentation_method::GORELICK}});
   CGAL_ext::Poisson_segmentation_statistics statistics;
   std::vector<CGAL_ext::Segmented_part> hierarchy;
   std::vector<std::size_t> labels;
@@ -194,15 +132,9 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     build(in);
     using Face = tools::Mesh::Face_index;
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:label", 0).first;
-    CGAL_ext::poisson_segmentation(
-        in.mesh, label_map,
-        signature_parameters(p, &statistics.signature) | P::segmentation_method(method) |
-            P::exit_threshold(p.exit_threshold) | P::max_depth(p.max_depth) | P::consensus_grids(p.consensus_grids) |
-            P::experimental::part_exit_threshold(p.part_exit_threshold) | P::experimental::core_region_slack(p.core_region_slack) |
-            P::experimental::cut_window(p.cut_window) | P::experimental::concave_cut_share(p.concave_cut_share) |
-            P::experimental::min_part_size(p.min_part_size) | P::refine_boundaries(p.refine_boundaries) |
-            P::experimental::refinement_band(p.refinement_band) | P::segmentation_statistics(&statistics) |
-            P::segmentation_hierarchy(&hierarchy));
+    CGAL_ext::poisson_segmentation(in.mesh, label_map,
+                                   tools::named_parameters(p.values) | P::verbose(p.verbose) |
+                                       P::segmentation_statistics(&statistics) | P::segmentation_hierarchy(&hierarchy));
     std::vector<std::size_t> triangle_label(in.mesh.number_of_faces());
     for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
     labels = tools::per_input_face_label(in, triangle_label);
@@ -258,7 +190,9 @@ py::object signature(const py::handle& vertices, const py::handle& faces, const 
     build(in);
     using Face = tools::Mesh::Face_index;
     auto signature_map = in.mesh.add_property_map<Face, double>("f:signature", 0.0).first;
-    CGAL_ext::poisson_shape_signature(in.mesh, signature_map, signature_parameters(p, &statistics));
+    CGAL_ext::poisson_shape_signature(in.mesh, signature_map,
+                                      tools::named_parameters(p.values) | CGAL_ext::parameters::verbose(p.verbose) |
+                                          CGAL_ext::parameters::statistics(&statistics));
     std::vector<double> per_triangle(in.mesh.number_of_faces());
     for(Face f : in.mesh.faces()) per_triangle[f.idx()] = signature_map[f];
     values = tools::per_input_face_mean(in, per_triangle);
@@ -295,51 +229,50 @@ py::tuple read_mesh(const std::string& path, double memory_limit)
   return py::make_tuple(v, faces);
 }
 
-// The keyword arguments of both calls, with the library's names and defaults.
+// The keyword arguments of both calls: the table's parameters that Python offers (of the
+// signature's alone for signature()), by their names, and verbose.
 Parameters parameters_from(const py::kwargs& kwargs, bool segmentation)
 {
   Parameters p;
   for(const auto& item : kwargs) {
     const std::string key = py::str(item.first);
     const py::handle value = item.second;
-    auto as = [&](auto& field) {
-      try {
-        using T = std::decay_t<decltype(field)>;
-        if constexpr(std::is_same_v<T, std::optional<double>> || std::is_same_v<T, std::optional<int>> ||
-                     std::is_same_v<T, std::optional<bool>>) {
-          if(value.is_none()) field.reset();
-          else field = value.cast<typename T::value_type>();
-        } else
-          field = value.cast<T>();
-      } catch(const py::cast_error&) {
-        throw py::type_error(key + " got a value of the wrong type: " + std::string(py::repr(value)));
-      }
+    const auto wrong_type = [&]() {
+      return py::type_error(key + " got a value of the wrong type: " + std::string(py::repr(value)));
     };
-    if(key == "voxel_resolution") as(p.voxel_resolution);
-    else if(key == "voxelizer") as(p.voxelizer);
-    else if(key == "poisson_solver") as(p.poisson_solver);
-    else if(key == "solver_tolerance") as(p.solver_tolerance);
-    else if(key == "signature_ring") as(p.signature_ring);
-    else if(key == "principal_frame") as(p.principal_frame);
-    else if(key == "interpolated_signature") as(p.interpolated_signature);
-    else if(key == "surface_boundary") as(p.surface_boundary);
-    else if(key == "close_holes") as(p.close_holes);
-    else if(key == "memory_limit") as(p.memory_limit);
-    else if(key == "threads") as(p.threads);
-    else if(key == "decomposition_strategy") as(p.decomposition_strategy);
-    else if(key == "verbose") as(p.verbose);
-    else if(segmentation && key == "segmentation_method") as(p.segmentation_method);
-    else if(segmentation && key == "exit_threshold") as(p.exit_threshold);
-    else if(segmentation && key == "max_depth") as(p.max_depth);
-    else if(segmentation && key == "consensus_grids") as(p.consensus_grids);
-    else if(segmentation && key == "part_exit_threshold") as(p.part_exit_threshold);
-    else if(segmentation && key == "core_region_slack") as(p.core_region_slack);
-    else if(segmentation && key == "cut_window") as(p.cut_window);
-    else if(segmentation && key == "concave_cut_share") as(p.concave_cut_share);
-    else if(segmentation && key == "min_part_size") as(p.min_part_size);
-    else if(segmentation && key == "refine_boundaries") as(p.refine_boundaries);
-    else if(segmentation && key == "refinement_band") as(p.refinement_band);
-    else throw py::type_error("unexpected keyword argument '" + key + "'");
+    if(key == "verbose") {
+      try {
+        p.verbose = value.cast<bool>();
+      } catch(const py::cast_error&) {
+        throw wrong_type();
+      }
+      continue;
+    }
+    const tools::Parameter_option* row = tools::find_parameter_option(key);
+    if(row == nullptr || !(row->front_ends & tools::PYTHON) || !(segmentation || row->signature))
+      throw py::type_error("unexpected keyword argument '" + key + "'");
+    std::visit(
+        [&](auto field) {
+          using T = typename std::decay_t<decltype(p.values.*field)>::value_type;
+          if(value.is_none()) {
+            (p.values.*field).reset();
+            return;
+          }
+          if constexpr(std::is_enum_v<T>) {
+            if(!py::isinstance<py::str>(value)) throw wrong_type();
+            const std::string name = value.cast<std::string>();
+            const int choice = tools::choice_value(*row, name);
+            if(choice < 0) throw py::value_error(key + " takes " + tools::spellings(*row, true) + ", got '" + name + "'");
+            p.values.*field = static_cast<T>(choice);
+          } else {
+            try {
+              p.values.*field = value.cast<T>();
+            } catch(const py::cast_error&) {
+              throw wrong_type();
+            }
+          }
+        },
+        row->field);
   }
   return p;
 }
@@ -373,10 +306,10 @@ PYBIND11_MODULE(_native, m)
       "Labels, one per face (int64, 0 is the main part of the largest component). vertices: (n, 3)\n"
       "numbers; faces: (m, 3) integers, or a sequence of polygons (triangulated inside, labels stay\n"
       "per face). parameters: the library's named parameters with its defaults (voxel_resolution=64,\n"
-      "voxelizer='aabb'|'zbuffer'|'side_of_mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
+      "voxelizer='aabb'|'zbuffer'|'side-of-mesh', poisson_solver='multigrid'|'cg'|'cholesky',\n"
       "solver_tolerance, signature_ring, principal_frame, interpolated_signature, surface_boundary, close_holes,\n"
-      "memory_limit (bytes), threads (0: every core), segmentation_method='recursive_poisson'|'gorelick',\n"
-      "decomposition_strategy='all_branches'|'paper', exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
+      "memory_limit (bytes), threads (0: every core), segmentation_method='recursive-poisson'|'gorelick',\n"
+      "decomposition_strategy='all-branches'|'paper' ('_' for '-' too), exit_threshold, max_depth, consensus_grids, part_exit_threshold,\n"
       "core_region_slack, cut_window, concave_cut_share, min_part_size, refine_boundaries, refinement_band, verbose; None: the\n"
       "strategy's default). With return_hierarchy, also a list of parts {label, parent, level,\n"
       "w_diff, support, faces}; with return_statistics, a dict of the statistics. Raises ValueError on bad\n"

@@ -1,26 +1,26 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The tools' one JSON writer: objects of named values, written on one line as
-// {"key": value, ...}, numbers at a chosen precision, non-finite numbers as null.
+// The tools' JSON, on nlohmann-json: objects of named values written on one line as
+// {"key": value, ...} (the separators the reports and summaries have always had, which scripts
+// grep), numbers at a chosen precision, non-finite numbers as null; and a line read back.
 
 #ifndef CGAL_EXT_TOOLS_JSON_WRITER_H
 #define CGAL_EXT_TOOLS_JSON_WRITER_H
 
+#include <nlohmann/json.hpp>
+
+#include <optional>
 #include <string>
 #include <type_traits>
 #include <vector>
 
 namespace tools {
 
-/// `s` as a JSON string literal, quoted and escaped.
-std::string json_string(const std::string& s);
+/// `value` on one line: {"key": value, ...}, [a, b]; bytes that are not UTF-8 replaced.
+std::string one_line(const nlohmann::ordered_json& value);
 
-/// The string value of the first field named `key` in a line this writer wrote, unescaped; false
-/// if there is none (reads back a --summary line for --resume).
-bool json_string_field(const std::string& line, const std::string& key, std::string& value);
-
-/// Whether `line` is one whole object as this writer writes it: from '{' to its matching '}',
-/// every string closed (a line cut short by a crash is not).
-bool is_complete_json_object(const std::string& line);
+/// The JSON object on `line`; none when the line is not one whole object (a summary line cut
+/// short by a crash is not).
+std::optional<nlohmann::json> parse_json_object(const std::string& line);
 
 /// A JSON object built field by field, in order.
 class Json_object
@@ -38,18 +38,16 @@ public:
   template <typename Integer, typename = std::enable_if_t<std::is_integral<Integer>::value>>
   Json_object& add(const std::string& key, Integer value)
   {
-    return add_raw(key, std::to_string(value));
+    m_json[key] = value;
+    return *this;
   }
 
   /// The object as one line.
-  std::string str() const { return "{" + m_fields + "}"; }
+  std::string str() const { return one_line(m_json); }
 
 private:
-  Json_object& add_raw(const std::string& key, const std::string& value);
-  std::string number(double value) const;
-
   int m_precision;
-  std::string m_fields;
+  nlohmann::ordered_json m_json = nlohmann::ordered_json::object();
 };
 
 } // namespace tools
