@@ -21,6 +21,18 @@ std::string one_line(const nlohmann::ordered_json& value)
     for(const auto& item : value) s += (s.empty() ? "" : ", ") + one_line(item);
     return "[" + s + "]";
   }
+  if(value.is_number_float()) {
+    // The fewest digits that read back as the same double (nlohmann-json's Grisu2 is not always
+    // shortest: 0.841613 came out as 0.8416130000000001).
+    const double v = value.get<double>();
+    if(!std::isfinite(v)) return "null";
+    char digits[32];
+    for(int precision = 1; precision <= 17; ++precision) {
+      std::snprintf(digits, sizeof digits, "%.*g", precision, v);
+      if(std::strtod(digits, nullptr) == v) break;
+    }
+    return digits;
+  }
   return scalar(value);
 }
 
