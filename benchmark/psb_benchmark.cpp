@@ -285,11 +285,11 @@ std::vector<std::vector<Score>> score_models(const Options& o, const std::vector
           try {
             scores[i][k] = run_method(o, o.methods[k], m, in, input_area, humans);
           } catch(const std::exception& e) {
-            scores[i][k].error = e.what();
+            scores[i][k].error = tools::message_with_flag(e);
           }
         }
       } catch(const std::exception& e) {
-        for(auto& s : scores[i]) s.error = e.what();
+        for(auto& s : scores[i]) s.error = tools::message_with_flag(e);
       }
       const std::size_t d = ++done;
       const double elapsed = clock.seconds();

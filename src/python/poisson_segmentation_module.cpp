@@ -289,7 +289,10 @@ PYBIND11_MODULE(_native, m)
     } catch(const py::builtin_exception&) {
       throw; // ValueError, TypeError raised here on purpose: pybind11 translates them
     } catch(const CGAL_ext::Invalid_input_error& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
+      // The keyword that changes the outcome, by the table (the library names its parameter).
+      const tools::Parameter_option* row = tools::find_parameter_option(e.parameter());
+      const std::string keyword = row != nullptr && (row->front_ends & tools::PYTHON) ? " [keyword " + row->parameter + "]" : "";
+      PyErr_SetString(PyExc_ValueError, (e.what() + keyword).c_str());
     } catch(const std::runtime_error& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }

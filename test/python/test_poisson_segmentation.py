@@ -146,7 +146,10 @@ def test_the_librarys_error_is_a_value_error_with_its_message(torso, tmp_path):
     v, f = ps.read(str(torso[0]))
     with pytest.raises(ValueError) as error:
         ps.segment(v, f, memory_limit=1e4)
-    assert str(error.value) in stderr  # the tool prints the same message, with its flag after it
+    # The same message as the tool's, each naming its own way to change it (the table's).
+    message, keyword = str(error.value).rsplit(" [", 1)
+    assert keyword == "keyword memory_limit]"
+    assert message + " [option --memory-limit]" in stderr
     with pytest.raises(ValueError, match="a flat surface: all 3 points lie in one plane"):
         ps.segment(np.eye(3), [[0, 1, 2]])
 
@@ -184,10 +187,15 @@ def test_bad_parameters(torso):
         ps.segment(v, f, voxel_resolution="high")
     with pytest.raises(ValueError, match="poisson_solver takes 'multigrid', 'cg', 'cholesky'"):
         ps.segment(v, f, poisson_solver="magic")
-    with pytest.raises(ValueError, match="the cut window must be in"):
+    with pytest.raises(ValueError, match=r"the cut window must be in \[0, 0.9\] \[keyword cut_window\]"):
         ps.segment(v, f, cut_window=0.95)
     with pytest.raises(ValueError, match="the concave share of a cut must be in"):
         ps.segment(v, f, concave_cut_share=1.5)
+    # The tool's spellings, an underscore read as a hyphen: both give the default's labels.
+    assert (ps.segment(v, f, decomposition_strategy="all_branches", consensus_grids=1)
+            == ps.segment(v, f, decomposition_strategy="all-branches", consensus_grids=1)).all()
+    with pytest.raises(ValueError, match="decomposition_strategy takes 'paper', 'all-branches', got 'every'"):
+        ps.segment(v, f, decomposition_strategy="every")
     with pytest.raises(TypeError, match="unexpected keyword argument 'max_depth'"):
         ps.signature(v, f, max_depth=1)  # a segmentation parameter
     with pytest.raises(ValueError):
