@@ -18,6 +18,7 @@
 #include <cstddef>
 #include <iterator>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL_ext {
@@ -92,29 +93,21 @@ struct Refinement_workspace
   std::vector<std::size_t> flow_distance;
 };
 
-/// Refines the boundary of part `part` within `r` (see `refine_part_boundary`); `w` is a
-/// workspace on `d`. The band's faces, by index, are appended to `band_faces` when given.
-inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>& label, int part,
-                                          const Refinement_region& r, const Refinement_parameters& p,
-                                          Refinement_workspace& w, std::vector<std::size_t>* band_faces = nullptr)
+/// The half-widths of the band on the part's side and the main part's: `band` times the square
+/// root of the part's area, at most half as deep as the side reaches from the boundary (a side
+/// reaching beyond twice the band has the full band). Runs `search` from the boundary within
+/// the region, to twice the band; distances in the search's unit.
+inline std::pair<double, double> band_half_widths(const Dual_graph& d, const std::vector<int>& label, int part,
+                                                  const Refinement_region& r, double band_factor,
+                                                  Geodesic_search& search)
 {
-  Refinement_report report;
-  report.part = part;
   const std::size_t n = d.number_of_faces();
   const std::vector<char>& region = *r.region;
-  const std::vector<std::size_t>& boundary = r.boundary;
-  if(boundary.empty()) return report;
-  Geodesic_search& search = w.search;
-  std::vector<long>& node = w.node;
-
-  // Each side's band is at most `band` wide and at most half as deep as the side: the search
-  // can stop at twice the band, as a side reaching beyond that has the full band.
-  const double band = p.band * std::sqrt(r.part_area) / d.length_unit; // in the distances' unit
-  search.run(boundary, region, 2 * band);
+  const double band = band_factor * std::sqrt(r.part_area) / d.length_unit; // in the distances' unit
+  search.run(r.boundary, region, 2 * band);
   const std::vector<double>& distance = search.distances();
   double deepest[2] = {0, 0}; // main part, part: the farthest settled face
   std::size_t settled[2] = {0, 0}, reached[2] = {0, 0};
-  const std::size_t* total = r.faces;
   for(std::size_t f : search.settled()) {
     const int side = label[f] == part ? 1 : 0;
     deepest[side] = (std::max)(deepest[side], distance[f]);
@@ -124,7 +117,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   bool beyond[2] = {false, false}; // the side has a face farther than twice the band
   std::vector<char> connected;
   for(int side = 0; side < 2; ++side) {
-    if(search.exhausted() || settled[side] == total[side]) continue;
+    if(search.exhausted() || settled[side] == r.faces[side]) continue;
     if(reached[side] > settled[side]) { // a face left in the queue lies beyond the radius
       beyond[side] = true;
       continue;
@@ -134,27 +127,27 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
       std::vector<int> component;
       dual_connected_components(d, component, region);
       std::vector<char> with_boundary(n, 0);
-      for(std::size_t f : boundary) with_boundary[static_cast<std::size_t>(component[f])] = 1;
+      for(std::size_t f : r.boundary) with_boundary[static_cast<std::size_t>(component[f])] = 1;
       connected.assign(n, 0);
       for(std::size_t f = 0; f < n; ++f) connected[f] = region[f] && with_boundary[static_cast<std::size_t>(component[f])];
     }
     for(std::size_t f = 0; f < n && !beyond[side]; ++f)
       if(connected[f] && (label[f] == part ? 1 : 0) == side && !std::isfinite(distance[f])) beyond[side] = true;
   }
-  const double band_part = beyond[1] ? band : (std::min)(band, 0.5 * deepest[1]);
-  const double band_main = beyond[0] ? band : (std::min)(band, 0.5 * deepest[0]);
+  return {beyond[1] ? band : (std::min)(band, 0.5 * deepest[1]), beyond[0] ? band : (std::min)(band, 0.5 * deepest[0])};
+}
 
-  // The search region R_S and its nodes, by face index.
-  std::vector<std::size_t>& faces = w.faces;
-  faces.clear();
-  for(std::size_t f : search.settled())
-    if(distance[f] < (label[f] == part ? band_part : band_main)) faces.push_back(f);
-  std::sort(faces.begin(), faces.end());
-  if(band_faces) band_faces->insert(band_faces->end(), faces.begin(), faces.end());
-  report.band_faces = faces.size();
-  if(faces.size() < 2) return report;
-  for(std::size_t i = 0; i < faces.size(); ++i) node[faces[i]] = static_cast<long>(i);
-
+/// The flow network of Eq. 13-14 on the band `w.faces` (by index, `w.node` their nodes), into
+/// `w.arcs`: each band edge both ways (arcs 2k and 2k + 1 are each other's reverse) with a
+/// capacity that falls with the crease cost, then the terminals' edges: the source (node
+/// faces.size()) to the band's rim on the part's side, the rim on the main part's side to the
+/// sink (faces.size() + 1). A side without a rim is anchored by its deepest band face.
+inline void build_flow_network(const Dual_graph& d, const std::vector<int>& label, int part,
+                               const std::vector<char>& region, const std::vector<double>& distance,
+                               const Refinement_parameters& p, Refinement_workspace& w)
+{
+  const std::vector<std::size_t>& faces = w.faces;
+  const std::vector<long>& node = w.node;
   // Normalization of Eq. 13 over the band's edges.
   double cost_sum = 0, length_sum = 0;
   std::size_t edge_count = 0;
@@ -169,8 +162,6 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   const double avg_cost = edge_count ? cost_sum / edge_count : 0;
   const double avg_length = edge_count ? length_sum / edge_count : 1;
 
-  // The flow network: each band edge both ways, then the terminals' edges. Arcs 2k and 2k + 1
-  // are each other's reverse.
   std::vector<Flow_arc>& arcs = w.arcs;
   arcs.clear();
   auto add_pair = [&arcs](std::size_t a, std::size_t b, double capacity) {
@@ -205,7 +196,6 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
     source_rim |= rim_part;
     sink_rim |= rim_main;
   }
-  // A side without a rim (a part no wider than the band) is anchored by its deepest band face.
   auto anchor = [&](int side, std::size_t terminal) {
     std::size_t best = faces.size();
     for(std::size_t i = 0; i < faces.size(); ++i)
@@ -214,12 +204,18 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   };
   if(!source_rim) anchor(part, source);
   if(!sink_rim) anchor(0, sink);
+}
 
+/// The maximum flow of `w.arcs` on `vertices` nodes from `source` to `sink`
+/// (`boost::boykov_kolmogorov_max_flow`); the source's side of the minimum cut is the nodes
+/// whose `w.colour` is the source's.
+inline double maximum_flow(Refinement_workspace& w, std::size_t vertices, std::size_t source, std::size_t sink)
+{
+  const std::vector<Flow_arc>& arcs = w.arcs;
   // As a compressed sparse row graph: arcs grouped by tail, each tail's in the order made (the
   // order of an adjacency list's out-edges, so the cut is the same).
   using Network = boost::compressed_sparse_row_graph<boost::directedS>;
   using Arc_descriptor = boost::graph_traits<Network>::edge_descriptor;
-  const std::size_t vertices = faces.size() + 2;
   w.first_arc.assign(vertices + 1, 0);
   w.position.resize(arcs.size());
   w.ends.resize(arcs.size());
@@ -243,14 +239,41 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   w.flow_distance.assign(vertices, 0);
   const auto index = boost::get(boost::vertex_index, g);
   const auto arc_index = boost::get(boost::edge_index, g);
-  report.flow = boost::boykov_kolmogorov_max_flow(
-      g, boost::make_iterator_property_map(w.capacity.begin(), arc_index),
-      boost::make_iterator_property_map(w.residual.begin(), arc_index),
-      boost::make_iterator_property_map(w.reverse.begin(), arc_index),
-      boost::make_iterator_property_map(w.predecessor.begin(), index),
-      boost::make_iterator_property_map(w.colour.begin(), index),
-      boost::make_iterator_property_map(w.flow_distance.begin(), index), index, source, sink);
-  // Black: the source's side of the minimum cut.
+  return boost::boykov_kolmogorov_max_flow(g, boost::make_iterator_property_map(w.capacity.begin(), arc_index),
+                                           boost::make_iterator_property_map(w.residual.begin(), arc_index),
+                                           boost::make_iterator_property_map(w.reverse.begin(), arc_index),
+                                           boost::make_iterator_property_map(w.predecessor.begin(), index),
+                                           boost::make_iterator_property_map(w.colour.begin(), index),
+                                           boost::make_iterator_property_map(w.flow_distance.begin(), index), index,
+                                           source, sink);
+}
+
+/// Refines the boundary of part `part` within `r` (see `refine_part_boundary`); `w` is a
+/// workspace on `d`. The band's faces, by index, are appended to `band_faces` when given.
+inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>& label, int part,
+                                          const Refinement_region& r, const Refinement_parameters& p,
+                                          Refinement_workspace& w, std::vector<std::size_t>* band_faces = nullptr)
+{
+  Refinement_report report;
+  report.part = part;
+  if(r.boundary.empty()) return report;
+  const std::pair<double, double> band = band_half_widths(d, label, part, r, p.band, w.search); // part, main
+  const std::vector<double>& distance = w.search.distances();
+
+  // The search region R_S and its nodes, by face index.
+  std::vector<std::size_t>& faces = w.faces;
+  faces.clear();
+  for(std::size_t f : w.search.settled())
+    if(distance[f] < (label[f] == part ? band.first : band.second)) faces.push_back(f);
+  std::sort(faces.begin(), faces.end());
+  if(band_faces) band_faces->insert(band_faces->end(), faces.begin(), faces.end());
+  report.band_faces = faces.size();
+  if(faces.size() < 2) return report;
+  for(std::size_t i = 0; i < faces.size(); ++i) w.node[faces[i]] = static_cast<long>(i);
+
+  build_flow_network(d, label, part, *r.region, distance, p, w);
+  const std::size_t source = faces.size();
+  report.flow = maximum_flow(w, faces.size() + 2, source, faces.size() + 1);
   const auto source_colour = w.colour[source];
   for(std::size_t i = 0; i < faces.size(); ++i) {
     const int wanted = w.colour[i] == source_colour ? part : 0;
@@ -258,7 +281,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
     (wanted == part ? report.moved_to_part : report.moved_to_main) += 1;
     label[faces[i]] = wanted;
   }
-  for(std::size_t f : faces) node[f] = -1;
+  for(std::size_t f : faces) w.node[f] = -1;
   return report;
 }
 

@@ -202,6 +202,78 @@ inline double shortest_contour_radius(const Dual_graph& d, const std::vector<std
   return best_length < length_at_radius ? best_radius : radius;
 }
 
+/// The farthest face from the core that may still be a far face, the smallest face index among
+/// equally far ones; `settled` is the core's search's settled faces and `next_far` an index into
+/// them, which only moves down between cuts. The number of faces if there is none.
+inline std::size_t farthest_candidate(const Geodesic_search& from_core, const std::vector<char>& candidate,
+                                      const std::vector<char>& remaining, std::size_t& next_far)
+{
+  const std::vector<std::size_t>& settled = from_core.settled();
+  const auto open = [&](std::size_t f) { return candidate[f] && remaining[f]; };
+  while(next_far > 0 && !open(settled[next_far - 1])) --next_far;
+  if(next_far == 0) return candidate.size();
+  std::size_t far = settled[next_far - 1];
+  const double far_distance = from_core.distance(far);
+  for(std::size_t i = next_far - 1; i > 0 && from_core.distance(settled[i - 1]) == far_distance; --i)
+    if(open(settled[i - 1])) far = (std::min)(far, settled[i - 1]);
+  return far;
+}
+
+/// A candidate part: the faces closer to the far face than the cut's radius, and the radius to
+/// which a branch given up stops offering far faces.
+struct Candidate_branch
+{
+  std::vector<std::size_t> faces; ///< by face index
+  double give_up_radius = 0;
+};
+
+/// The candidate part of the far face `far` whose path from the core splits at `step.peak_face`
+/// (paper 5.3: faces closer to f_far than f_p is; Table 1's Geod(f_j, f_p) is a typo), its
+/// cut moved to the shortest contour within the cut window. It is connected: shortest paths to
+/// f_far stay inside it. Runs `from_far`; `inside` is the contour's zeroed workspace.
+inline Candidate_branch grow_branch(const Dual_graph& d, const Geodesic_search& from_core, Geodesic_search& from_far,
+                                    std::size_t far, const Decomposition_step& step, std::size_t count_peak,
+                                    const std::vector<char>& remaining, const std::vector<char>& in_core,
+                                    const Decomposition_parameters& p, std::vector<char>& inside)
+{
+  const bool move_cut = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
+  const double far_distance = from_core.distance(far);
+  // The search from f_far can stop past the largest radius needed: a subpath of a shortest
+  // path is shortest, so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on the
+  // path, up to rounding (hence the slack). The radii themselves are read off this search, so
+  // the result is that of a full search, whatever the order of equal-length paths; and every
+  // face within them is among the faces it reached.
+  const double reach = far_distance - (std::min)(from_core.distance(step.peak_face), from_core.distance(count_peak));
+  const double peak_radius = far_distance - from_core.distance(step.peak_face);
+  const double search_limit = (std::max)(reach, move_cut ? peak_radius * (1 + p.cut_window) : 0.0);
+  from_far.run({far}, remaining, search_limit * (1 + 1e-6) + 1e-12 * far_distance);
+  double radius = from_far.distance(step.peak_face);
+  if(move_cut)
+    radius = shortest_contour_radius(d, from_far.settled(), from_far.distances(), remaining, in_core, radius,
+                                     radius * (1 - p.cut_window), radius * (1 + p.cut_window), inside);
+  Candidate_branch b;
+  // A branch given up reaches at least as far as the paper's peak face: with the last-high
+  // rule a spike near the tip would otherwise give up a few faces per pass.
+  b.give_up_radius = (std::max)(radius, from_far.distance(count_peak));
+  for(std::size_t f : from_far.reached())
+    if(!in_core[f] && from_far.distance(f) < radius) b.faces.push_back(f);
+  std::sort(b.faces.begin(), b.faces.end()); // by face index, as sums over it are rounded in that order
+  return b;
+}
+
+/// The crease test (not in the paper's strategy): by the minima rule people cut at concave
+/// creases, so a cut that the refinement cannot move onto one (through a smooth wall, along a
+/// box's convex edges) makes no part. Records the refined cut's concave share in `step`;
+/// returns why the branch is refused, null if it passes.
+inline const char* crease_refusal(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
+                                  const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
+                                  const Decomposition_parameters& p, Refinement_workspace& w, Decomposition_step& step)
+{
+  step.concave_share = refined_concave_share(d, label, branch, remaining, remaining_faces, tentative, p.refinement,
+                                             defaults::concave_crease_degrees, w);
+  return step.concave_share < p.min_concave_share ? "the cut lies on no concave crease" : nullptr;
+}
+
 /// The coarse decomposition of the faces with `in_component[f]` (one connected component):
 /// label 0 for the main part, 1, 2, ... for the parts in the order they were cut, -1 outside
 /// the component. Returns the number of labels used (1 + parts).
@@ -248,14 +320,9 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
   std::size_t remaining_faces = component_size;
   int parts = 0;
   for(;;) {
-    // The farthest candidate, the smallest face index among equally far ones.
-    const std::vector<std::size_t>& settled = from_core.settled();
-    while(next_far > 0 && !(candidate[settled[next_far - 1]] && remaining[settled[next_far - 1]])) --next_far;
-    if(next_far == 0) break;
-    std::size_t far = settled[next_far - 1];
+    const std::size_t far = farthest_candidate(from_core, candidate, remaining, next_far);
+    if(far == n) break;
     const double far_distance = from_core.distance(far);
-    for(std::size_t i = next_far - 1; i > 0 && from_core.distance(settled[i - 1]) == far_distance; --i)
-      if(candidate[settled[i - 1]] && remaining[settled[i - 1]]) far = (std::min)(far, settled[i - 1]);
     if(!(far_distance > 0)) break;
 
     Decomposition_step step;
@@ -273,29 +340,10 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     step.w_diff = split.w_diff;
     step.peak_face = path[split.peak_index(p.peak_rule)];
 
-    // The candidate part: faces closer to f_far than f_p is (the text's rule; Table 1's
-    // Geod(f_j, f_p) is a typo). It is connected: shortest paths to f_far stay inside it.
-    // The search from f_far can stop past the largest radius needed: a subpath of a shortest
-    // path is shortest, so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on the
-    // path, up to rounding (hence the slack). The radii themselves are read off this search, so
-    // the result is that of a full search, whatever the order of equal-length paths; and every
-    // face within them is among the faces it reached.
     const std::size_t count_peak = path[split.peak_index(Peak_face_rule::COUNT)];
-    const double reach = far_distance - (std::min)(from_core.distance(step.peak_face), from_core.distance(count_peak));
-    const double peak_radius = far_distance - from_core.distance(step.peak_face);
-    const double search_limit = (std::max)(reach, move_cut ? peak_radius * (1 + p.cut_window) : 0.0);
-    from_far.run({far}, remaining, search_limit * (1 + 1e-6) + 1e-12 * far_distance);
-    double radius = from_far.distance(step.peak_face);
-    if(move_cut)
-      radius = shortest_contour_radius(d, from_far.settled(), from_far.distances(), remaining, in_core, radius,
-                                       radius * (1 - p.cut_window), radius * (1 + p.cut_window), inside);
-    // A branch given up reaches at least as far as the paper's peak face: with the last-high
-    // rule a spike near the tip would otherwise give up a few faces per pass.
-    const double give_up_radius = (std::max)(radius, from_far.distance(count_peak));
-    std::vector<std::size_t> branch;
-    for(std::size_t f : from_far.reached())
-      if(!in_core[f] && from_far.distance(f) < radius) branch.push_back(f);
-    std::sort(branch.begin(), branch.end()); // by face index, as sums over it are rounded in that order
+    const Candidate_branch candidate_branch =
+        grow_branch(d, from_core, from_far, far, step, count_peak, remaining, in_core, p, inside);
+    const std::vector<std::size_t>& branch = candidate_branch.faces;
     step.part_faces = branch.size();
 
     const char* refusal = branch_refusal(split, path.size(), branch.size(), component_size, p);
@@ -304,16 +352,12 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     const int stump_of = p.strategy == Decomposition_strategy::ALL_BRANCHES && accept
                              ? stump_owner(d, label, remaining, branch, far, p.stump_boundary_ratio, in_branch)
                              : 0;
-    // By the minima rule people cut at concave creases: a cut that the refinement cannot move
-    // onto one (through a smooth wall, along a box's convex edges) makes no part, and the search
-    // goes on to the next far face (not in the paper's strategy). A stump's extension is not
-    // judged: its cut continues the part's.
+    // A stump's extension is not judged: its cut continues the part's.
     if(accept && stump_of == 0 && test_creases) {
-      step.concave_share = refined_concave_share(d, label, branch, remaining, remaining_faces, parts + 1, p.refinement,
-                                                 defaults::concave_crease_degrees, *crease_workspace);
-      if(step.concave_share < p.min_concave_share) {
+      if(const char* crease = crease_refusal(d, label, branch, remaining, remaining_faces, parts + 1, p,
+                                             *crease_workspace, step)) {
         accept = false;
-        step.reason = "the cut lies on no concave crease";
+        step.reason = crease;
       }
     }
     step.cut = accept;
@@ -334,7 +378,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
       if(p.strategy == Decomposition_strategy::PAPER) break;
       // The branch stays in the main part and offers no further far face.
       for(std::size_t f : from_far.reached())
-        if(from_far.distance(f) < give_up_radius) candidate[f] = 0;
+        if(from_far.distance(f) < candidate_branch.give_up_radius) candidate[f] = 0;
       candidate[far] = 0;
     }
   }
