@@ -159,6 +159,84 @@ inline double path_length_unit(const Mesh_geometry& g)
   return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(diagonal, -26) : 1.0;
 }
 
+/// The centroid, unit normal and area of each face of `geometry`, on `points` (the mesh's own or
+/// the denoised ones). With `orient_like`, each normal is turned the way of the face's normal
+/// there on the mesh's own points.
+struct Face_frames
+{
+  std::vector<std::array<double, 3>> centroid, normal;
+  std::vector<double> area;
+};
+
+inline Face_frames face_frames(const Mesh_geometry& geometry, const std::vector<std::array<double, 3>>& points,
+                               const std::vector<std::array<double, 3>>* orient_like, unsigned threads)
+{
+  const std::size_t n = geometry.faces.size();
+  Face_frames frames;
+  frames.centroid.assign(n, {{0, 0, 0}});
+  frames.normal.assign(n, {{0, 0, 0}});
+  frames.area.assign(n, 0.0);
+  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
+    for(std::size_t f = begin; f < end; ++f) {
+      const auto& ids = geometry.faces[f];
+      if(ids.size() < 3) continue;
+      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}}, own = {{0, 0, 0}};
+      for(std::size_t v : ids)
+        for(int a = 0; a < 3; ++a) c[a] += points[v][a] / ids.size();
+      const auto& p0 = points[ids[0]];
+      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+        const auto t = cross(sub(points[ids[i]], p0), sub(points[ids[i + 1]], p0));
+        for(int a = 0; a < 3; ++a) nrm[a] += t[a];
+        if(orient_like) {
+          const auto o = cross(sub(geometry.points[ids[i]], geometry.points[ids[0]]),
+                               sub(geometry.points[ids[i + 1]], geometry.points[ids[0]]));
+          for(int a = 0; a < 3; ++a) own[a] += o[a];
+        }
+      }
+      const double len = std::sqrt(dot3(nrm, nrm));
+      frames.area[f] = len / 2;
+      if(orient_like) {
+        const double sign = dot3(own, (*orient_like)[f]) < 0 ? -1.0 : 1.0;
+        if(len > 0)
+          for(int a = 0; a < 3; ++a) nrm[a] *= sign / len;
+      } else if(len > 0) {
+        for(int a = 0; a < 3; ++a) nrm[a] /= len;
+      }
+      frames.centroid[f] = c;
+      frames.normal[f] = nrm;
+    }
+  });
+  return frames;
+}
+
+/// The dual edge between faces fi and gi of `d`, which share the mesh edge from `a` to `b`;
+/// `denoised` are the faces on the denoised surface, whose centroids measure the length with
+/// `denoised_lengths`, in whole numbers of `length_unit`.
+inline Dual_edge dual_edge(const std::array<double, 3>& a, const std::array<double, 3>& b, std::size_t fi,
+                           std::size_t gi, const Dual_graph& d, const Face_frames& denoised, bool denoised_lengths,
+                           double length_unit)
+{
+  Dual_edge e;
+  const auto& from = denoised_lengths ? denoised.centroid[fi] : d.centroid[fi];
+  const auto& to = denoised_lengths ? denoised.centroid[gi] : d.centroid[gi];
+  e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit);
+  e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));
+  e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
+  // The neighbour's centroid above this face's plane: the surface folds inwards.
+  e.concave = dot3(d.normal[fi], sub(d.centroid[gi], d.centroid[fi])) > 0;
+  // Denoising that turns a face over removes no noise: it has folded a shape of a few faces
+  // (a tetrahedron's pass through each other). An edge of such a face keeps the mesh's fold.
+  const auto& dn = denoised.normal;
+  if(dot3(dn[fi], d.normal[fi]) > 0 && dot3(dn[gi], d.normal[gi]) > 0) {
+    e.denoised_cos_angle = static_cast<float>((std::max)(-1.0, (std::min)(1.0, dot3(dn[fi], dn[gi]))));
+    e.denoised_concave = dot3(dn[fi], sub(denoised.centroid[gi], denoised.centroid[fi])) > 0;
+  } else {
+    e.denoised_cos_angle = static_cast<float>(e.cos_angle);
+    e.denoised_concave = e.concave;
+  }
+  return e;
+}
+
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters, which
 /// give CGAL's index maps).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
@@ -178,59 +256,14 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
                "the dual graph of " + std::to_string(n) + " faces", "raise memory_limit");
 
   Dual_graph d;
-  d.centroid.assign(n, {{0, 0, 0}});
-  d.normal.assign(n, {{0, 0, 0}});
-  d.area.assign(n, 0.0);
-  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for(std::size_t f = begin; f < end; ++f) {
-      const auto& ids = geometry.faces[f];
-      if(ids.size() < 3) continue;
-      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}};
-      for(std::size_t v : ids)
-        for(int a = 0; a < 3; ++a) c[a] += geometry.points[v][a] / ids.size();
-      const auto& p0 = geometry.points[ids[0]];
-      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-        const auto t = cross(sub(geometry.points[ids[i]], p0), sub(geometry.points[ids[i + 1]], p0));
-        for(int a = 0; a < 3; ++a) nrm[a] += t[a];
-      }
-      const double len = std::sqrt(dot3(nrm, nrm));
-      d.area[f] = len / 2;
-      if(len > 0)
-        for(int a = 0; a < 3; ++a) nrm[a] /= len;
-      d.centroid[f] = c;
-      d.normal[f] = nrm;
-    }
-  });
-
-  orient_normals_outwards(geometry, d.normal);
-
+  Face_frames own = face_frames(geometry, geometry.points, nullptr, threads);
+  orient_normals_outwards(geometry, own.normal);
   // The same faces on the denoised surface, each normal turned as the face's own.
-  const std::vector<std::array<double, 3>> denoised = denoised_points(geometry, defaults::crease_denoising_steps);
-  std::vector<std::array<double, 3>> denoised_centroid(n, {{0, 0, 0}}), denoised_normal(n, {{0, 0, 0}});
-  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
-    for(std::size_t f = begin; f < end; ++f) {
-      const auto& ids = geometry.faces[f];
-      if(ids.size() < 3) continue;
-      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}}, raw = {{0, 0, 0}};
-      for(std::size_t v : ids)
-        for(int a = 0; a < 3; ++a) c[a] += denoised[v][a] / ids.size();
-      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-        const auto t = cross(sub(denoised[ids[i]], denoised[ids[0]]), sub(denoised[ids[i + 1]], denoised[ids[0]]));
-        const auto o = cross(sub(geometry.points[ids[i]], geometry.points[ids[0]]),
-                             sub(geometry.points[ids[i + 1]], geometry.points[ids[0]]));
-        for(int a = 0; a < 3; ++a) {
-          nrm[a] += t[a];
-          raw[a] += o[a];
-        }
-      }
-      const double len = std::sqrt(dot3(nrm, nrm));
-      const double sign = dot3(raw, d.normal[f]) < 0 ? -1.0 : 1.0;
-      if(len > 0)
-        for(int a = 0; a < 3; ++a) nrm[a] *= sign / len;
-      denoised_centroid[f] = c;
-      denoised_normal[f] = nrm;
-    }
-  });
+  const std::vector<std::array<double, 3>> denoised_vertices = denoised_points(geometry, defaults::crease_denoising_steps);
+  const Face_frames denoised = face_frames(geometry, denoised_vertices, &own.normal, threads);
+  d.centroid = std::move(own.centroid);
+  d.normal = std::move(own.normal);
+  d.area = std::move(own.area);
 
   // The edges face by face, in the faces' order: each range of faces counts its edges, then
   // writes them at its offset (no copy of the lists, which set the peak memory here).
@@ -264,26 +297,9 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
-      Dual_edge& e = props[k];
-      const auto& from = denoised_lengths ? denoised_centroid[fi] : d.centroid[fi];
-      const auto& to = denoised_lengths ? denoised_centroid[gi] : d.centroid[gi];
-      e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit);
-      const auto& a = geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))];
-      const auto& b = geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))];
-      e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));
-      e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
-      // The neighbour's centroid above this face's plane: the surface folds inwards.
-      e.concave = dot3(d.normal[fi], sub(d.centroid[gi], d.centroid[fi])) > 0;
-      // Denoising that turns a face over removes no noise: it has folded a shape of a few faces
-      // (a tetrahedron's pass through each other). An edge of such a face keeps the mesh's fold.
-      if(dot3(denoised_normal[fi], d.normal[fi]) > 0 && dot3(denoised_normal[gi], d.normal[gi]) > 0) {
-        e.denoised_cos_angle =
-            static_cast<float>((std::max)(-1.0, (std::min)(1.0, dot3(denoised_normal[fi], denoised_normal[gi]))));
-        e.denoised_concave = dot3(denoised_normal[fi], sub(denoised_centroid[gi], denoised_centroid[fi])) > 0;
-      } else {
-        e.denoised_cos_angle = static_cast<float>(e.cos_angle);
-        e.denoised_concave = e.concave;
-      }
+      props[k] = dual_edge(geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))],
+                           geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))], fi, gi, d, denoised,
+                           denoised_lengths, length_unit);
       ends[k++] = {fi, gi};
     });
   });
