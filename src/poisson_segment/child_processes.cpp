@@ -142,6 +142,127 @@ std::string signal_name(int signal)
   return abbreviation != nullptr ? std::string("SIG") + abbreviation : "signal " + std::to_string(signal);
 }
 
+namespace {
+
+// A crashed job's outcome: it never ran (no pipe, no fork).
+Child_outcome not_started()
+{
+  Child_outcome o;
+  o.end = Child_outcome::End::CRASHED;
+  o.exit_status = -1;
+  return o;
+}
+
+// Forks a child for job `index`: it runs `job` and writes its message, framed, to its pipe; the
+// parent's copies of the other pipes (`wake`, `running`) are closed in it. The child joins
+// `running`, or `finished` hears at once that it could not start.
+void start_child(std::size_t index, const int wake[2], Signal_handlers& handlers, std::vector<Running_child>& running,
+                 const std::function<std::string(std::size_t)>& job,
+                 const std::function<void(std::size_t, const Child_outcome&)>& finished)
+{
+  int channel[2];
+  if(::pipe2(channel, O_CLOEXEC) != 0) {
+    finished(index, not_started());
+    return;
+  }
+  std::cout.flush(); // what is buffered would be written twice
+  std::cerr.flush();
+  std::fflush(nullptr);
+  const pid_t pid = ::fork();
+  if(pid == 0) {
+    handlers.restore();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    ::close(wake[0]);
+    ::close(wake[1]);
+    ::close(channel[0]);
+    for(const Running_child& other : running)
+      if(other.fd >= 0) ::close(other.fd);
+    std::string message;
+    try {
+      message = job(index);
+    } catch(...) {
+      std::_Exit(70); // the job reports its own errors; reaching here is a crash
+    }
+    write_all(channel[1], framed(message));
+    ::close(channel[1]);
+    std::exit(0); // not _Exit: the leak checker of a sanitized build runs at exit
+  }
+  ::close(channel[1]);
+  if(pid < 0) {
+    ::close(channel[0]);
+    finished(index, not_started());
+    return;
+  }
+  ::fcntl(channel[0], F_SETFL, O_NONBLOCK);
+  Running_child child;
+  child.index = index;
+  child.pid = pid;
+  child.fd = channel[0];
+  child.start = Clock::now();
+  running.push_back(std::move(child));
+}
+
+// How long poll() may wait: until the first running child's time is up, -1 (for ever) without
+// a timeout.
+int poll_timeout_ms(const std::vector<Running_child>& running, double timeout_seconds)
+{
+  int wait_ms = -1;
+  if(timeout_seconds > 0)
+    for(const Running_child& child : running)
+      if(child.killed == Running_child::Killed::NO) {
+        const double left = timeout_seconds - std::chrono::duration<double>(Clock::now() - child.start).count();
+        const int ms = left <= 0 ? 0 : static_cast<int>(std::ceil(left * 1000));
+        wait_ms = wait_ms < 0 ? ms : (std::min)(wait_ms, ms);
+      }
+  return wait_ms;
+}
+
+// Reads what the children wrote, and kills those past the timeout or all of them on a stop.
+void read_or_kill(std::vector<Running_child>& running, double timeout_seconds)
+{
+  for(Running_child& child : running) {
+    if(child.fd >= 0 && !read_available(child.fd, child.data)) {
+      ::close(child.fd);
+      child.fd = -1;
+    }
+    const bool too_long =
+        timeout_seconds > 0 && std::chrono::duration<double>(Clock::now() - child.start).count() >= timeout_seconds;
+    if(child.killed == Running_child::Killed::NO && (stop_signal != 0 || too_long)) {
+      ::kill(child.pid, SIGKILL);
+      child.killed = stop_signal != 0 ? Running_child::Killed::FOR_STOP : Running_child::Killed::FOR_TIMEOUT;
+    }
+  }
+}
+
+// Reaps the children that ended, with the rest of their messages, and tells `finished`.
+void reap_ended(std::vector<Running_child>& running,
+                const std::function<void(std::size_t, const Child_outcome&)>& finished)
+{
+  for(std::size_t k = 0; k < running.size();) {
+    Running_child& child = running[k];
+    int status = 0;
+    rusage usage{};
+    if(::wait4(child.pid, &status, WNOHANG, &usage) != child.pid) {
+      ++k;
+      continue;
+    }
+    if(child.fd >= 0) { // the child is gone: the rest of its message is in the pipe
+      for(int tries = 0; tries < 10 && read_available(child.fd, child.data); ++tries) {
+        pollfd rest{child.fd, POLLIN, 0};
+        ::poll(&rest, 1, 100);
+      }
+      ::close(child.fd);
+    }
+    const Child_outcome o = outcome_of(child, status, usage);
+    const std::size_t index = child.index;
+    running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+    finished(index, o);
+  }
+}
+
+} // namespace
+
 int run_in_child_processes(const std::vector<std::size_t>& order, int jobs, double timeout_seconds,
                            const std::function<std::string(std::size_t)>& job,
                            const std::function<void(std::size_t, const Child_outcome&)>& finished)
@@ -154,109 +275,18 @@ int run_in_child_processes(const std::vector<std::size_t>& order, int jobs, doub
   Signal_handlers handlers;
   std::vector<Running_child> running;
   std::size_t next = 0;
-
-  auto start = [&](std::size_t index) {
-    int channel[2];
-    if(::pipe2(channel, O_CLOEXEC) != 0) {
-      Child_outcome o;
-      o.end = Child_outcome::End::CRASHED;
-      o.exit_status = -1;
-      finished(index, o);
-      return;
-    }
-    std::cout.flush(); // what is buffered would be written twice
-    std::cerr.flush();
-    std::fflush(nullptr);
-    const pid_t pid = ::fork();
-    if(pid == 0) {
-      handlers.restore();
-      std::signal(SIGINT, SIG_DFL);
-      std::signal(SIGTERM, SIG_DFL);
-      ::close(wake[0]);
-      ::close(wake[1]);
-      ::close(channel[0]);
-      for(const Running_child& other : running)
-        if(other.fd >= 0) ::close(other.fd);
-      std::string message;
-      try {
-        message = job(index);
-      } catch(...) {
-        std::_Exit(70); // the job reports its own errors; reaching here is a crash
-      }
-      write_all(channel[1], framed(message));
-      ::close(channel[1]);
-      std::exit(0); // not _Exit: the leak checker of a sanitized build runs at exit
-    }
-    ::close(channel[1]);
-    if(pid < 0) {
-      ::close(channel[0]);
-      Child_outcome o;
-      o.end = Child_outcome::End::CRASHED;
-      o.exit_status = -1;
-      finished(index, o);
-      return;
-    }
-    ::fcntl(channel[0], F_SETFL, O_NONBLOCK);
-    Running_child child;
-    child.index = index;
-    child.pid = pid;
-    child.fd = channel[0];
-    child.start = Clock::now();
-    running.push_back(std::move(child));
-  };
-
   for(;;) {
     while(stop_signal == 0 && running.size() < static_cast<std::size_t>(jobs) && next < order.size())
-      start(order[next++]);
+      start_child(order[next++], wake, handlers, running, job, finished);
     if(running.empty()) break;
-
-    int wait_ms = -1;
-    if(timeout_seconds > 0)
-      for(const Running_child& child : running)
-        if(child.killed == Running_child::Killed::NO) {
-          const double left = timeout_seconds - std::chrono::duration<double>(Clock::now() - child.start).count();
-          const int ms = left <= 0 ? 0 : static_cast<int>(std::ceil(left * 1000));
-          wait_ms = wait_ms < 0 ? ms : (std::min)(wait_ms, ms);
-        }
     std::vector<pollfd> fds{{wake[0], POLLIN, 0}};
     for(const Running_child& child : running)
       if(child.fd >= 0) fds.push_back({child.fd, POLLIN, 0});
-    ::poll(fds.data(), fds.size(), wait_ms); // EINTR: a signal, handled below
+    ::poll(fds.data(), fds.size(), poll_timeout_ms(running, timeout_seconds)); // EINTR: a signal, handled below
     std::string ignored;
     read_available(wake[0], ignored);
-
-    for(Running_child& child : running) {
-      if(child.fd >= 0 && !read_available(child.fd, child.data)) {
-        ::close(child.fd);
-        child.fd = -1;
-      }
-      const bool too_long = timeout_seconds > 0 &&
-                            std::chrono::duration<double>(Clock::now() - child.start).count() >= timeout_seconds;
-      if(child.killed == Running_child::Killed::NO && (stop_signal != 0 || too_long)) {
-        ::kill(child.pid, SIGKILL);
-        child.killed = stop_signal != 0 ? Running_child::Killed::FOR_STOP : Running_child::Killed::FOR_TIMEOUT;
-      }
-    }
-    for(std::size_t k = 0; k < running.size();) {
-      Running_child& child = running[k];
-      int status = 0;
-      rusage usage{};
-      if(::wait4(child.pid, &status, WNOHANG, &usage) != child.pid) {
-        ++k;
-        continue;
-      }
-      if(child.fd >= 0) { // the child is gone: the rest of its message is in the pipe
-        for(int tries = 0; tries < 10 && read_available(child.fd, child.data); ++tries) {
-          pollfd rest{child.fd, POLLIN, 0};
-          ::poll(&rest, 1, 100);
-        }
-        ::close(child.fd);
-      }
-      const Child_outcome o = outcome_of(child, status, usage);
-      const std::size_t index = child.index;
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-      finished(index, o);
-    }
+    read_or_kill(running, timeout_seconds);
+    reap_ended(running, finished);
   }
   handlers.restore();
   ::close(wake[0]);
