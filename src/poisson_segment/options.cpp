@@ -41,17 +41,10 @@ void add_number(CLI::App& app, const std::string& flag, Number& target, double l
       ->group(group);
 }
 
-} // namespace
-
-Options parse(int argc, char** argv)
+// The segmentation's options: --method, the library's, and the outputs of the labels.
+void add_segmentation_options(CLI::App& app, Options& o)
 {
-  Options o;
   tools::Parameter_values& v = o.parameters;
-  CLI::App app(description, "poisson_segment");
-  tools::prepare_command_line(app, "usage: poisson_segment [options] [MESH]\n"
-                                   "       poisson_segment [options] --output-dir DIR MESH|FOLDER...");
-  app.footer(footer);
-
   const std::string segmentation = "segmentation";
   app.add_option_function<std::string>(
          "--method",
@@ -74,6 +67,12 @@ Options parse(int argc, char** argv)
       ->type_name("FILE")
       ->group(segmentation);
 
+}
+
+// The signature's options and the mesh outputs.
+void add_signature_options(CLI::App& app, Options& o)
+{
+  tools::Parameter_values& v = o.parameters;
   const std::string signature = "signature";
   tools::add_parameter_options(app, v, tools::TOOL, "signature", signature);
   app.add_option("--signature", o.signature_file, "write one signature value per line, in the input's face order")
@@ -93,8 +92,15 @@ Options parse(int argc, char** argv)
       ->group(signature);
   app.add_flag("--signature-only", o.signature_only, "compute the signature only, no segmentation")->group(signature);
 
+}
+
+// The input's options, the research switches and the reports.
+void add_input_options(CLI::App& app, Options& o)
+{
+  tools::Parameter_values& v = o.parameters;
   tools::add_parameter_options(app, v, tools::TOOL, "experimental",
                                "experimental (research switches; each default is measured in doc/measurements.md)");
+
 
   const std::string input = "input";
   tools::add_parameter_options(app, v, tools::TOOL, "input", input);
@@ -102,6 +108,11 @@ Options parse(int argc, char** argv)
   app.add_flag("--json", o.json, "print one JSON object with counts and stage times on stdout")->group(input);
   app.add_flag("--verbose", o.verbose, "report each stage on stderr with its time and key numbers")->group(input);
 
+}
+
+// Batch mode's options.
+void add_batch_options(CLI::App& app, Options& o)
+{
   const std::string batch = "several meshes (batch mode)";
   app.add_option("--output-dir", o.output_dir, "write DIR/<name>.seg (and the --formats asked for) per mesh")
       ->type_name("DIR")
@@ -136,6 +147,23 @@ Options parse(int argc, char** argv)
                "skip the meshes that the summary says are \"ok\" and whose outputs\nare all there (after an "
                "interrupted or killed batch)")
       ->group(batch);
+}
+
+} // namespace
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  tools::Parameter_values& v = o.parameters;
+  CLI::App app(description, "poisson_segment");
+  tools::prepare_command_line(app, "usage: poisson_segment [options] [MESH]\n"
+                                   "       poisson_segment [options] --output-dir DIR MESH|FOLDER...");
+  app.footer(footer);
+
+  add_segmentation_options(app, o);
+  add_signature_options(app, o);
+  add_input_options(app, o);
+  add_batch_options(app, o);
   app.add_option("MESH", o.inputs, "a mesh, or in batch mode meshes and folders")->type_name("");
 
   try {
