@@ -7,7 +7,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/colours.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

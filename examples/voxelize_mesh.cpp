@@ -4,7 +4,7 @@
 //
 //   voxelize_mesh [MESH] [RESOLUTION]     (default: CGAL's elephant, 64)
 
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>

@@ -6,7 +6,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/internal/surface_boundary.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 
 using namespace test_support;
 using CGAL_ext::Poisson_solver;

@@ -5,7 +5,7 @@
 #include "segmentation_support.h"
 
 #include <CGAL_ext/Segmentation_evaluation/segmentation_metrics.h>
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 #include <CGAL_ext/poisson_segmentation.h>
 #include <tools/input_mesh.h>
 

@@ -225,6 +225,12 @@ TEST(Segmentation, AnEmptyOptionalIsTheDefaultAndTheStatisticsSayWhatWasUsed)
   EXPECT_EQ(stats.signature.principal_frame, D::principal_frame);
   EXPECT_EQ(stats.signature.interpolated_signature, D::interpolated_signature);
   EXPECT_EQ(stats.signature.surface_boundary, D::surface_boundary);
+  EXPECT_EQ(stats.strategy, D::decomposition_strategy);
+  EXPECT_EQ(stats.voxel_resolution, D::voxel_resolution);
+  EXPECT_EQ(stats.signature.resolution, D::voxel_resolution);
+  EXPECT_EQ(stats.signature.voxelizer, D::voxelizer);
+  EXPECT_EQ(stats.signature.solver, D::poisson_solver);
+  EXPECT_EQ(stats.signature.ring, D::signature_ring);
 }
 
 TEST(Segmentation, PrincipalFrameGivesTheSameGridToATurnedMesh)

@@ -5,7 +5,7 @@
 
 #include <CGAL_ext/Poisson_segmentation/internal/face_signature.h>
 #include <CGAL_ext/Poisson_segmentation/poisson_solver.h>
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 #include <CGAL_ext/poisson_shape_signature.h>
 
 #include <CGAL/Aff_transformation_3.h>

@@ -3,7 +3,7 @@
 
 #include "test_support.h"
 
-#include <CGAL_ext/Poisson_segmentation/voxelize.h>
+#include <CGAL_ext/voxelize.h>
 
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Polyhedron_3.h>

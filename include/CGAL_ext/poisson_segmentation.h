@@ -221,6 +221,8 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
     stats.consensus_resolution = settings.signature.resolution;
   }
 
+  stats.strategy = settings.decomposition.strategy;
+  stats.voxel_resolution = settings.signature.resolution;
   stats.max_depth = settings.max_depth;
   stats.exit_threshold = settings.decomposition.exit_threshold;
 

@@ -15,8 +15,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
 {
   const auto& sig = r.statistics.signature;
   const auto& stats = r.statistics;
-  const tools::Parameter_values& v = o.parameters;
-  namespace D = CGAL_ext::defaults;
+  // The values in force, as the library reports them.
+  const bool segmented = o.method != "sdf" && !o.signature_only; // poisson_segmentation() ran
   tools::Json_object j;
   j.add("mesh", o.mesh.empty() ? "generated:torso+5 limbs" : o.mesh)
       .add("faces", r.faces)
@@ -25,7 +25,7 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
       .add("method", o.signature_only ? "signature" : o.method);
   if(!o.signature_only) j.add("parts", r.parts);
   if(o.method == "poisson" && !o.signature_only)
-    j.add("strategy", tools::spelling("decomposition_strategy", static_cast<int>(v.decomposition_strategy.value_or(D::decomposition_strategy))))
+    j.add("strategy", tools::spelling("decomposition_strategy", static_cast<int>(stats.strategy)))
         .add("components", stats.components)
         .add("decomposition_steps", stats.decomposition_steps)
         .add("max_depth", stats.max_depth)
@@ -33,15 +33,15 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
         .add("consensus_grids", static_cast<int>(stats.consensus_grids))
         .add("consensus_resolution", stats.consensus_resolution)
         .add("consensus_spread", stats.consensus_spread);
-  j.add("resolution", v.voxel_resolution.value_or(D::voxel_resolution))
+  j.add("resolution", segmented ? stats.voxel_resolution : sig.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)
       .add("inside_voxels", sig.inside_voxels)
-      .add("voxelizer", tools::spelling("voxelizer", static_cast<int>(v.voxelizer.value_or(D::voxelizer))))
-      .add("solver", tools::spelling("poisson_solver", static_cast<int>(v.poisson_solver.value_or(D::poisson_solver))))
+      .add("voxelizer", tools::spelling("voxelizer", static_cast<int>(sig.voxelizer)))
+      .add("solver", tools::spelling("poisson_solver", static_cast<int>(sig.solver)))
       .add("solver_iterations", sig.solver_iterations)
       .add("solver_relative_residual", sig.solver_relative_residual)
-      .add("ring", v.signature_ring.value_or(D::signature_ring))
+      .add("ring", sig.ring)
       .add("principal_frame", sig.principal_frame)
       .add("interpolated_signature", sig.interpolated_signature)
       .add("surface_boundary", sig.surface_boundary)

@@ -5,6 +5,8 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_STATISTICS_H
 #define CGAL_EXT_POISSON_SEGMENTATION_STATISTICS_H
 
+#include <CGAL_ext/Poisson_segmentation/parameters.h>
+
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +29,10 @@ struct Poisson_signature_statistics
   std::size_t zero_signature_faces = 0; ///< faces thinner than a voxel (signature 0)
   double estimated_bytes = 0;          ///< the solve's memory estimate checked against `memory_limit`
   unsigned threads = 1;                ///< threads the voxelization and the signature ran on
+  int resolution = 0;                  ///< voxels along the box's longest side (`voxel_resolution`; a consensus grid's own)
+  Voxelizer voxelizer = defaults::voxelizer;           ///< the inside test used (`voxelizer`)
+  Poisson_solver solver = defaults::poisson_solver;    ///< the solver used (`poisson_solver`)
+  int ring = 0;                        ///< k of the k-ring (`signature_ring`)
   bool principal_frame = false;        ///< the grid lay in the shape's principal frame (`principal_frame`)
   bool interpolated_signature = false; ///< the signature interpolated U (`interpolated_signature`)
   bool surface_boundary = false;       ///< U = 0 on the surface (`surface_boundary`)
@@ -84,6 +90,8 @@ struct Poisson_segmentation_statistics
   std::vector<std::size_t> main_part_labels;   ///< the main part's label, per component (largest first)
   std::size_t decomposition_steps = 0;         ///< passes of the decomposition loop, all components
   std::vector<Refinement_report> refinements;  ///< one per refined part, at every level
+  Decomposition_strategy strategy = defaults::decomposition_strategy; ///< (`decomposition_strategy`)
+  int voxel_resolution = 0;                    ///< the resolution asked for (`voxel_resolution`; the kept grid's: `consensus_resolution`)
   int max_depth = 0;                           ///< the depth asked for (`max_depth`, the strategy's by default)
   double exit_threshold = 0;                   ///< the first level's threshold (`exit_threshold`, likewise)
   int levels = 0;                              ///< the deepest level with a part

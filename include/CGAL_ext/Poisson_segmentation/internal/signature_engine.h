@@ -90,6 +90,10 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   r.grid = Voxel_grid(r.geometry->lo, r.geometry->hi, s.resolution, s.max_voxels);
   voxelize_with(s.voxelizer, tm, *r.geometry, r.grid, np, s.threads);
   r.statistics.threads = s.threads;
+  r.statistics.resolution = s.resolution;
+  r.statistics.voxelizer = s.voxelizer;
+  r.statistics.solver = s.solver;
+  r.statistics.ring = s.ring;
   r.statistics.principal_frame = s.in_principal_frame;
   r.statistics.interpolated_signature = s.interpolated;
   r.statistics.surface_boundary = s.surface_boundary;
