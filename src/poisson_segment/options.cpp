@@ -4,7 +4,10 @@
 
 #include <tools/command_line.h>
 
+#include <set>
 #include <sstream>
+#include <string>
+#include <type_traits>
 
 namespace poisson_segment {
 namespace {

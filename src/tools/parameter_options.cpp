@@ -3,7 +3,6 @@
 #include "parameter_options.h"
 
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <type_traits>
 
