@@ -219,6 +219,12 @@ inline std::size_t farthest_candidate(const Geodesic_search& from_core, const st
   return far;
 }
 
+/// Whether each cut moves to the shortest contour within the cut window (not in the paper's strategy).
+inline bool moves_cut(const Decomposition_parameters& p)
+{
+  return p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
+}
+
 /// A candidate part: the faces closer to the far face than the cut's radius, and the radius to
 /// which a branch given up stops offering far faces.
 struct Candidate_branch
@@ -236,7 +242,7 @@ inline Candidate_branch grow_branch(const Dual_graph& d, const Geodesic_search& 
                                     const std::vector<char>& remaining, const std::vector<char>& in_core,
                                     const Decomposition_parameters& p, std::vector<char>& inside)
 {
-  const bool move_cut = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
+  const bool move_cut = moves_cut(p);
   const double far_distance = from_core.distance(far);
   // The search from f_far can stop past the largest radius needed: a subpath of a shortest
   // path is shortest, so Geod(f_far, f) = Geod(f_core, f_far) - Geod(f_core, f) for f on the
@@ -306,8 +312,7 @@ inline std::size_t recursive_decomposition(const Dual_graph& d, const std::vecto
     }
 
   Geodesic_search from_core(d), from_far(d);
-  const bool move_cut = p.strategy == Decomposition_strategy::ALL_BRANCHES && p.cut_window > 0;
-  std::vector<char> inside(move_cut ? n : 0, 0);
+  std::vector<char> inside(moves_cut(p) ? n : 0, 0); // the contour's workspace
   // The settled faces from the far end (farthest first): the next far face is the first that
   // may still be one. Between two cuts faces only stop being candidates, so the scan only moves
   // down; after a cut the search from the core is updated and the scan starts again at the top.
