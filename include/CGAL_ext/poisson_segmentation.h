@@ -5,7 +5,7 @@
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_H
 #define CGAL_EXT_POISSON_SEGMENTATION_H
 
-#include <CGAL_ext/Poisson_segmentation/internal/consensus.h>
+#include <CGAL_ext/Poisson_segmentation/internal/coarse_to_fine.h>
 #include <CGAL_ext/Poisson_segmentation/internal/reporting.h>
 #include <CGAL_ext/Poisson_segmentation/internal/segmentation_engine.h>
 #include <CGAL_ext/Poisson_segmentation/internal/signature_engine.h>
@@ -17,6 +17,7 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL_ext {
@@ -161,6 +162,11 @@ namespace CGAL_ext {
 ///     \cgalParamType{int, in [1, 15]}
 ///     \cgalParamDefault{5 with `ALL_BRANCHES`, 1 with `PAPER`}
 ///   \cgalParamNEnd
+///   \cgalParamNBegin{coarse_faces}
+///     \cgalParamDescription{(experimental) a triangle mesh of more than twice this many faces is decomposed on a copy simplified to about this many (shortest edges collapsed first, creases kept), each face takes the label of the copy's face it lies on, and each part's boundary is refined on the mesh itself by the same minimum cut, within two of the copy's edge lengths of it; `signature_map` is then the mesh's own signature, the statistics' signature the copy's unless it is asked for. 0 decomposes every mesh as it is}
+///     \cgalParamType{std::size_t, 0 or in [1000, 1e9]}
+///     \cgalParamDefault{50000}
+///   \cgalParamNEnd
 ///   \cgalParamNBegin{segmentation_statistics}
 ///     \cgalParamDescription{filled with counts, main-part labels and stage times}
 ///     \cgalParamType{`CGAL_ext::Poisson_segmentation_statistics*`}
@@ -208,17 +214,16 @@ std::size_t poisson_segmentation(const TriangleMesh& tm, FaceLabelMap labels,
   auto* log = internal::requested_output<std::vector<Decomposition_step>>(get_parameter(np, internal_np::decomposition_log));
   auto* hierarchy =
       internal::requested_output<std::vector<Segmented_part>>(get_parameter(np, internal_np::segmentation_hierarchy));
-  const bool consensus =
-      settings.consensus_grids > 1 && settings.method == Segmentation_method::RECURSIVE_POISSON;
   internal::Poisson_signature_result r;
   std::vector<int> label;
-  if(consensus) {
-    label = internal::consensus_segmentation(tm, settings, np, stats, log, hierarchy, r);
-  } else {
+  const bool coarse = internal::decomposed_coarse_to_fine(tm, settings) &&
+                      internal::coarse_to_fine_segmentation(tm, settings, np, stats, log, hierarchy, r, label);
+  if(!coarse)
+    label = internal::segment_mesh(tm, settings, np, stats, log, hierarchy, r);
+  else if(!std::is_same<decltype(get_parameter(np, internal_np::signature_map)), CGAL::internal_np::Param_not_found>::value) {
+    // The signature asked for is the mesh's own, not the simplified copy's.
     r = internal::compute_poisson_signature(tm, np, settings.signature);
     stats.signature = r.statistics;
-    label = internal::segment_components(tm, r, settings, np, stats, log, hierarchy);
-    stats.consensus_resolution = settings.signature.resolution;
   }
 
   stats.strategy = settings.decomposition.strategy;

@@ -32,7 +32,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
         .add("levels", stats.levels)
         .add("consensus_grids", static_cast<int>(stats.consensus_grids))
         .add("consensus_resolution", stats.consensus_resolution)
-        .add("consensus_spread", stats.consensus_spread);
+        .add("consensus_spread", stats.consensus_spread)
+        .add("simplified_faces", stats.simplified_faces);
   j.add("resolution", segmented ? stats.voxel_resolution : sig.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)
@@ -71,7 +72,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
       .add("dual_graph", stats.seconds_dual_graph)
       .add("decomposition", stats.seconds_decomposition)
       .add("refinement", stats.seconds_refinement)
-      .add("consensus", stats.seconds_consensus);
+      .add("consensus", stats.seconds_consensus)
+      .add("simplification", stats.seconds_simplification);
   if(o.method == "sdf") seconds.add("sdf_values", r.seconds_sdf_values).add("sdf_segmentation", r.seconds_sdf_segmentation);
   seconds.add("write", r.seconds_write);
   return j.add("seconds", seconds);

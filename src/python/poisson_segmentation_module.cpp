@@ -172,6 +172,8 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     stats["consensus_resolution"] = statistics.consensus_resolution;
     stats["consensus_spread"] = statistics.consensus_spread;
     stats["seconds_consensus"] = statistics.seconds_consensus;
+    stats["simplified_faces"] = statistics.simplified_faces;
+    stats["seconds_simplification"] = statistics.seconds_simplification;
   }
   py::list tuple_items;
   tuple_items.append(result);

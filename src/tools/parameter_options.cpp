@@ -82,6 +82,12 @@ std::vector<Parameter_option> make_table()
                              "; 1 with\n--strategy paper; 1: one grid, about 3x faster, less steady)",
                          &V::consensus_grids, "segmentation"),
                      1, 15));
+  t.push_back(ranged(row("coarse_faces", "--coarse-faces", "N",
+                         "a mesh of more than 2N faces is decomposed on a copy simplified to\nabout N faces, its "
+                         "boundaries refined on the mesh itself" + d + std::to_string(D::coarse_faces) +
+                             ";\n0: decompose every mesh as it is)",
+                         &V::coarse_faces, "segmentation"),
+                     0, 1e9));
   t.push_back(switch_to(row("refine_boundaries", "--no-refine", "", "skip the graph-cut boundary refinement",
                             &V::refine_boundaries, "segmentation"),
                         0));

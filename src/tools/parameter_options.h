@@ -22,7 +22,7 @@ namespace tools {
 /// where it depends on it), so that no front end resolves a default.
 struct Parameter_values
 {
-  std::optional<int> voxel_resolution, signature_ring, threads, max_depth, consensus_grids;
+  std::optional<int> voxel_resolution, signature_ring, threads, max_depth, consensus_grids, coarse_faces;
   std::optional<double> solver_tolerance, memory_limit, exit_threshold, part_exit_threshold, core_region_slack,
       cut_window, concave_cut_share, min_part_size, refinement_band, max_part_fraction, stump_boundary_ratio;
   std::optional<bool> principal_frame, interpolated_signature, surface_boundary, close_holes, refine_boundaries,
@@ -114,7 +114,8 @@ inline auto named_parameters(const Parameter_values& v)
          P::refine_boundaries(v.refine_boundaries) | X::refinement_band(v.refinement_band) |
          X::max_part_fraction(v.max_part_fraction) | X::stump_boundary_ratio(v.stump_boundary_ratio) |
          X::refinement_edge_length_weighting(v.refinement_edge_length_weighting) |
-         X::core_face_selection(v.core_face_selection) | X::peak_face_rule(v.peak_face_rule);
+         X::core_face_selection(v.core_face_selection) | X::peak_face_rule(v.peak_face_rule) |
+         X::coarse_faces(v.coarse_faces);
 }
 
 /// The library's error `e` with the option that changes the outcome, where the library names a

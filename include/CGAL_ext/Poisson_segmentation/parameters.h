@@ -133,6 +133,7 @@ enum threads_t { threads };
 enum consensus_grids_t { consensus_grids };
 enum cut_window_t { cut_window };
 enum concave_cut_share_t { concave_cut_share };
+enum coarse_faces_t { coarse_faces };
 
 // Rebuilds the chain `b` on top of the chain `a`, so that both are searched.
 template <typename A, typename T, typename Tag>
@@ -220,6 +221,7 @@ CGAL_EXT_NAMED_PARAMETER(interpolated_signature)
 CGAL_EXT_NAMED_PARAMETER(surface_boundary)
 CGAL_EXT_NAMED_PARAMETER(core_region_slack)
 CGAL_EXT_NAMED_PARAMETER(part_exit_threshold)
+CGAL_EXT_NAMED_PARAMETER(coarse_faces)
 
 } // namespace experimental
 
@@ -374,6 +376,10 @@ constexpr int consensus_grids_for(Decomposition_strategy strategy)
 {
   return strategy == Decomposition_strategy::PAPER ? 1 : consensus_grids;
 }
+/// A mesh of more than twice this many faces is decomposed on a copy simplified to about this
+/// many (the volume grid has 64 voxels along its longest side whatever the face count) and only
+/// the parts' boundaries are refined on the mesh itself; 0 decomposes every mesh as it is.
+constexpr std::size_t coarse_faces = 50000;
 /// Bytes the solve may use: three quarters of the physical memory where the system tells it,
 /// else 16 GiB.
 inline double memory_limit()

@@ -105,6 +105,10 @@ struct Poisson_segmentation_statistics
   /// one grid): how far the answer is from every decision's knife edge; a mesh whose grids
   /// disagree also changes most under noise, bending and remeshing (`doc/measurements.md`).
   double consensus_spread = 0;
+  /// Faces of the simplified copy the mesh was decomposed on (`coarse_faces`), 0 when it was
+  /// decomposed as it is; `seconds_simplification` made the copy and the map of faces to it.
+  std::size_t simplified_faces = 0;
+  double seconds_simplification = 0;
 };
 
 } // namespace CGAL_ext

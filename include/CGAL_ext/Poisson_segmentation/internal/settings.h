@@ -171,6 +171,7 @@ struct Segmentation_settings
   Refinement_parameters refinement;
   double gorelick_fraction = defaults::gorelick_fraction;
   int consensus_grids = defaults::consensus_grids;
+  std::size_t coarse_faces = defaults::coarse_faces;
   bool verbose = defaults::verbose;
   Signature_settings signature; ///< of every grid (each with its own resolution)
   Dual_graph_settings dual_graph;
@@ -221,6 +222,8 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
       setting(get_parameter(np, internal_np::denoised_geodesics), defaults::denoised_geodesics_for(dp.strategy));
   s.dual_graph.memory_limit = s.signature.memory_limit;
   s.dual_graph.threads = s.signature.threads;
+  const double coarse_faces =
+      setting(get_parameter(np, internal_np::coarse_faces), static_cast<double>(defaults::coarse_faces));
 
   if(!(dp.exit_threshold >= 0 && dp.exit_threshold <= 1))
     throw Invalid_input_error("the exit threshold must be in [0, 1]", "exit_threshold");
@@ -247,6 +250,9 @@ Segmentation_settings read_segmentation_settings(const NamedParameters& np)
     throw Invalid_input_error("the number of consensus grids must be in [1, 15], got " +
                                   std::to_string(s.consensus_grids),
                               "consensus_grids");
+  if(!(coarse_faces == 0 || (coarse_faces >= 1000 && coarse_faces <= 1e9)))
+    throw Invalid_input_error("the simplified copy's face count must be 0 (none) or from 1000 to 1e9", "coarse_faces");
+  s.coarse_faces = static_cast<std::size_t>(coarse_faces);
   return s;
 }
 
