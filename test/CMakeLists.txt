@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One binary for the whole suite: CGAL's templates compile slowly, so files are few and large.
-add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_decomposition.cpp test_consensus.cpp test_segmentation.cpp
+add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_decomposition.cpp test_consensus.cpp test_segmentation.cpp test_coarse_to_fine.cpp
                             test_metrics.cpp test_robustness.cpp test_mesh_readers.cpp test_concurrency.cpp)
 target_link_libraries(poisson_tests PRIVATE CGAL_ext_tools GTest::gtest GTest::gtest_main)
 if(CGAL_EXT_SAMPLE_MESH_DIR)

@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace CGAL_ext {
@@ -161,6 +162,75 @@ inline void refine_transferred_boundaries(const Dual_graph& d, std::vector<int>&
   }
 }
 
+/// Level by level from the first, keeps the largest connected piece of the faces of each part
+/// at that depth (the part with its descendants); every other piece joins the part at that
+/// depth with which it shares the most edges (the lowest label on ties) among those within the
+/// same part one level up, so that the labels stay nested. The carried labels can leave a face
+/// or two of a thin part apart from it.
+inline void keep_nested_parts_connected(const Dual_graph& d, std::vector<int>& label,
+                                        const std::vector<Segmented_part>& parts)
+{
+  const std::size_t n = d.number_of_faces();
+  int deepest = 0;
+  for(const Segmented_part& part : parts) deepest = (std::max)(deepest, part.level);
+  std::vector<int> piece(n);
+  std::vector<std::size_t> stack, order; // `order`: the faces piece by piece
+  for(int level = 1; level <= deepest; ++level) {
+    std::vector<int> t = labels_at_depth(label, parts, level);
+    const std::vector<int> up = level > 1 ? labels_at_depth(label, parts, level - 1) : std::vector<int>(n, 0);
+    // The pieces, and the largest of each part (the first found on ties).
+    std::fill(piece.begin(), piece.end(), -1);
+    std::vector<std::size_t> size, first;
+    order.clear();
+    std::vector<long> largest(parts.size(), -1);
+    for(std::size_t s0 = 0; s0 < n; ++s0) {
+      if(piece[s0] >= 0) continue;
+      const int id = static_cast<int>(size.size());
+      size.push_back(0);
+      first.push_back(order.size());
+      piece[s0] = id;
+      stack.assign(1, s0);
+      while(!stack.empty()) {
+        const std::size_t f = stack.back();
+        stack.pop_back();
+        ++size[id];
+        order.push_back(f);
+        d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+          if(piece[g] < 0 && t[g] == t[s0]) {
+            piece[g] = id;
+            stack.push_back(g);
+          }
+        });
+      }
+      long& best = largest[static_cast<std::size_t>(t[s0])];
+      if(best < 0 || size[id] > size[static_cast<std::size_t>(best)]) best = id;
+    }
+    for(std::size_t id = 0; id < size.size(); ++id) {
+      const auto begin = order.begin() + static_cast<long>(first[id]), end = begin + static_cast<long>(size[id]);
+      const int own = t[*begin];
+      if(largest[static_cast<std::size_t>(own)] == static_cast<long>(id)) continue;
+      const std::vector<std::size_t> members(begin, end);
+      std::map<int, std::size_t> shared;
+      for(std::size_t f : members)
+        d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+          if(t[g] != own && up[g] == up[f]) ++shared[t[g]];
+        });
+      int target = -1;
+      std::size_t most = 0;
+      for(const auto& [l, count] : shared)
+        if(count > most) {
+          most = count;
+          target = l;
+        }
+      if(target < 0) continue;
+      for(std::size_t f : members) {
+        label[f] = target;
+        t[f] = target;
+      }
+    }
+  }
+}
+
 /// The segmentation of a large mesh on a copy simplified to about `settings.coarse_faces`
 /// faces, its labels carried to the mesh and each part's boundary refined on the mesh within
 /// two of the copy's edge lengths of it. Returns false (and does nothing else) when `tm` is not
@@ -196,6 +266,7 @@ bool coarse_to_fine_segmentation(const TriangleMesh& tm, const Segmentation_sett
     refine_transferred_boundaries(dual, label, parts, stats.main_part_labels, 2 * copy.edge_length, settings.refinement, stats);
     stats.seconds_refinement += seconds_since(start);
   }
+  keep_nested_parts_connected(dual, label, parts);
   for(Segmented_part& part : parts) part.faces = 0;
   for(int l : label) ++parts[static_cast<std::size_t>(l)].faces;
   for(Decomposition_step& step : steps) {
