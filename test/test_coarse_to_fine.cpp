@@ -34,7 +34,7 @@ TEST(CoarseToFine, TheSimplifiedCopyKeepsTheSurfaceAndItsTopology)
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
   CGAL_ext::internal::Simplified_copy copy;
   const std::size_t target = m.number_of_faces() / 10;
-  ASSERT_TRUE(CGAL_ext::internal::simplified_copy(geometry, target, copy));
+  ASSERT_TRUE(CGAL_ext::internal::simplified_copy(geometry, target, 2, copy));
   const auto& c = copy.mesh;
   EXPECT_LE(c.number_of_faces(), target + 1);
   EXPECT_GE(c.number_of_faces(), target - 2);

@@ -245,7 +245,7 @@ bool coarse_to_fine_segmentation(const TriangleMesh& tm, const Segmentation_sett
   auto start = std::chrono::steady_clock::now();
   const Mesh_geometry geometry = signature_geometry(tm, np, settings.signature);
   Simplified_copy copy;
-  if(!simplified_copy(geometry, settings.coarse_faces, copy)) return false;
+  if(!simplified_copy(geometry, settings.coarse_faces, settings.signature.threads, copy)) return false;
   const double seconds_simplification = seconds_since(start);
   report("simplification: ", geometry.faces.size(), " faces to ", copy.mesh.number_of_faces(), ", mean edge ",
          copy.edge_length, ", ", seconds_simplification, " s");

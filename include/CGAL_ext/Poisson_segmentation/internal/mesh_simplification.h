@@ -7,6 +7,7 @@
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_MESH_SIMPLIFICATION_H
 
 #include <CGAL_ext/Poisson_segmentation/internal/mesh_geometry.h>
+#include <CGAL_ext/Poisson_segmentation/internal/parallel.h>
 
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -62,6 +63,25 @@ struct Plane_quadric
            2 * q[6] * y + q[7] * z * z + 2 * q[8] * z + q[9];
   }
 };
+
+// The link condition of an interior edge (a, b) of a closed triangle neighbourhood: a and b
+// have no common neighbour but the two opposite corners, and those two are not joined (that
+// would close a tetrahedron); `stamp` (by vertex) holds no `round` before the call.
+inline bool satisfies_link_condition(const Simplified_surface& m, Simplified_surface::Halfedge_index ab,
+                                     std::vector<std::size_t>& stamp, std::size_t round)
+{
+  const auto a = m.source(ab), b = m.target(ab);
+  const auto x = m.target(m.next(ab)), y = m.target(m.next(m.opposite(ab)));
+  if(x == y) return false;
+  for(auto v : CGAL::vertices_around_target(m.halfedge(a), m)) stamp[v] = round;
+  std::size_t common = 0;
+  for(auto v : CGAL::vertices_around_target(m.halfedge(b), m))
+    if(stamp[v] == round) ++common;
+  if(common != 2) return false;
+  for(auto v : CGAL::vertices_around_target(m.halfedge(x), m))
+    if(v == y) return false;
+  return true;
+}
 
 // Whether moving vertex `v` to `p` keeps every face around it that survives the collapse of
 // `v` with `other` within 60 degrees of its normal and of some area.
@@ -121,6 +141,8 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
     if(m.is_border(h)) on_border[m.target(h)] = on_border[m.source(h)] = 1;
   std::vector<Candidate> candidates;
   std::vector<char> collapsed_this_pass(nv, 0);
+  std::vector<std::size_t> stamp(nv, 0);
+  std::size_t round = 0;
   std::size_t faces = m.number_of_faces();
   while(faces > target_faces) {
     candidates.clear();
@@ -147,7 +169,7 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
       const auto h = m.halfedge(c.edge);
       const Vertex a = m.source(h), b = m.target(h);
       if(collapsed_this_pass[a] || collapsed_this_pass[b]) continue;
-      if(!CGAL::Euler::does_satisfy_link_condition(c.edge, m)) continue;
+      if(!satisfies_link_condition(m, h, stamp, ++round)) continue;
       Plane_quadric q = quadric[a];
       q.add(quadric[b]);
       const double ea = q.error(m.point(a)), eb = q.error(m.point(b));
@@ -176,53 +198,56 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
 /// face of `g`, among the faces around the vertices its corners were merged into; a face that
 /// survived is its own. Faces with fewer than three corners get the copy's face of their first.
 inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface& m, const Mesh_geometry& g,
-                                                        const std::vector<std::size_t>& merged_into)
+                                                        const std::vector<std::size_t>& merged_into, unsigned threads)
 {
   using Face = Simplified_surface::Face_index;
   using Vertex = Simplified_surface::Vertex_index;
   const std::size_t n = g.faces.size();
   std::vector<std::size_t> nearest(n, 0);
-  std::vector<Face> around;
-  for(std::size_t f = 0; f < n; ++f) {
-    const auto& corners = g.faces[f];
-    if(corners.empty()) continue;
-    const Face same(static_cast<Simplified_surface::size_type>(f));
-    if(f < m.number_of_faces() + m.number_of_removed_faces() && !m.is_removed(same)) {
-      nearest[f] = f;
-      continue;
-    }
-    std::array<double, 3> c = {{0, 0, 0}};
-    for(std::size_t v : corners)
-      for(int a = 0; a < 3; ++a) c[a] += g.points[v][a] / corners.size();
-    const Simplification_kernel::Point_3 centroid(c[0], c[1], c[2]);
-    around.clear();
-    for(std::size_t v : corners) {
-      const Vertex r(static_cast<Simplified_surface::size_type>(merged_into[v]));
-      if(m.halfedge(r) == Simplified_surface::null_halfedge()) continue;
-      for(Face h : CGAL::faces_around_target(m.halfedge(r), m))
-        if(h != Simplified_surface::null_face()) around.push_back(h);
-    }
-    std::sort(around.begin(), around.end());
-    around.erase(std::unique(around.begin(), around.end()), around.end());
-    double best = std::numeric_limits<double>::infinity();
-    for(Face h : around) {
-      const auto e = m.halfedge(h);
-      const Simplification_kernel::Triangle_3 t(m.point(m.source(e)), m.point(m.target(e)),
-                                                m.point(m.target(m.next(e))));
-      const double d = CGAL::squared_distance(centroid, t);
-      if(d < best) {
-        best = d;
-        nearest[f] = static_cast<std::size_t>(h);
+  for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
+    std::vector<Face> around;
+    for(std::size_t f = begin; f < end; ++f) {
+      const auto& corners = g.faces[f];
+      if(corners.empty()) continue;
+      const Face same(static_cast<Simplified_surface::size_type>(f));
+      if(f < m.number_of_faces() + m.number_of_removed_faces() && !m.is_removed(same)) {
+        nearest[f] = f;
+        continue;
+      }
+      std::array<double, 3> c = {{0, 0, 0}};
+      for(std::size_t v : corners)
+        for(int a = 0; a < 3; ++a) c[a] += g.points[v][a] / corners.size();
+      const Simplification_kernel::Point_3 centroid(c[0], c[1], c[2]);
+      around.clear();
+      for(std::size_t v : corners) {
+        const Vertex r(static_cast<Simplified_surface::size_type>(merged_into[v]));
+        if(m.halfedge(r) == Simplified_surface::null_halfedge()) continue;
+        for(Face h : CGAL::faces_around_target(m.halfedge(r), m))
+          if(h != Simplified_surface::null_face()) around.push_back(h);
+      }
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      double best = std::numeric_limits<double>::infinity();
+      for(Face h : around) {
+        const auto e = m.halfedge(h);
+        const Simplification_kernel::Triangle_3 t(m.point(m.source(e)), m.point(m.target(e)),
+                                                  m.point(m.target(m.next(e))));
+        const double d = CGAL::squared_distance(centroid, t);
+        if(d < best) {
+          best = d;
+          nearest[f] = static_cast<std::size_t>(h);
+        }
       }
     }
-  }
+  });
   return nearest;
 }
 
 /// A copy of the triangle mesh of `g` (faces by index, every one a triangle; the geometry's
-/// own frame) simplified to about `target_faces` faces, in the mesh's own coordinates. Returns
+/// own frame) simplified to about `target_faces` faces, in the mesh's own coordinates, the faces
+/// mapped on `threads` threads. Returns
 /// false, leaving `out` empty, when `g` is not a triangle mesh that a `Surface_mesh` can hold.
-inline bool simplified_copy(const Mesh_geometry& g, std::size_t target_faces, Simplified_copy& out)
+inline bool simplified_copy(const Mesh_geometry& g, std::size_t target_faces, unsigned threads, Simplified_copy& out)
 {
   using Vertex = Simplified_surface::Vertex_index;
   using Face = Simplified_surface::Face_index;
@@ -241,7 +266,7 @@ inline bool simplified_copy(const Mesh_geometry& g, std::size_t target_faces, Si
   }
   const double diagonal = std::sqrt(dot3(sub(g.hi, g.lo), sub(g.hi, g.lo)));
   const std::vector<std::size_t> merged_into = collapse_short_edges(m, target_faces, std::ldexp(diagonal, -26));
-  const std::vector<std::size_t> nearest = nearest_surviving_faces(m, g, merged_into);
+  const std::vector<std::size_t> nearest = nearest_surviving_faces(m, g, merged_into, threads);
 
   // The copy, compacted, its elements in the order of their indices.
   std::vector<std::size_t> vertex_of(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
