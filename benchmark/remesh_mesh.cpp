@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // remesh_mesh: a remeshed copy of a mesh for the stability benchmark (CGAL's isotropic remeshing
 // to another face count), with, per new face, the original face nearest its centroid, so that
-// labels can be compared face by face.
+// labels can be compared face by face; or a copy subdivided by Loop's scheme (CGAL's
+// Subdivision_method_3: four times the faces) for the size-scaling benchmark.
 //
 //   remesh_mesh IN.off OUT.off MAP.txt [EDGE_FACTOR]   (target edge length = factor x mean, 1.3)
+//   remesh_mesh --subdivide IN OUT.off|OUT.ply      (a .ply is written binary)
 
 #include <CGAL_ext/Poisson_segmentation/internal/aabb_tree.h>
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/stitch_borders.h>
+#include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 
@@ -23,8 +27,26 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 int main(int argc, char** argv)
 {
+  if(argc == 4 && std::string(argv[1]) == "--subdivide") {
+    Mesh mesh;
+    if(!CGAL::IO::read_polygon_mesh(argv[2], mesh) || !CGAL::is_triangle_mesh(mesh)) {
+      std::cerr << "remesh_mesh: cannot read " << argv[2] << " as a triangle mesh\n";
+      return 1;
+    }
+    // Scans glue their pieces by position (vertices at one place, separate in the file): the
+    // subdivision would pull such seams apart.
+    PMP::stitch_borders(mesh);
+    const std::size_t before = mesh.number_of_faces();
+    CGAL::Subdivision_method_3::Loop_subdivision(mesh, CGAL::parameters::number_of_iterations(1));
+    if(!CGAL::IO::write_polygon_mesh(argv[3], mesh, CGAL::parameters::stream_precision(17))) {
+      std::cerr << "remesh_mesh: cannot write " << argv[3] << "\n";
+      return 1;
+    }
+    std::cout << before << " faces -> " << mesh.number_of_faces() << '\n';
+    return 0;
+  }
   if(argc < 4) {
-    std::cerr << "usage: remesh_mesh IN.off OUT.off MAP.txt [EDGE_FACTOR]\n";
+    std::cerr << "usage: remesh_mesh IN.off OUT.off MAP.txt [EDGE_FACTOR]\n       remesh_mesh --subdivide IN OUT.off|OUT.ply\n";
     return 2;
   }
   Mesh original;

@@ -17,7 +17,7 @@ for p in voxel_resolution voxelizer poisson_solver solver_tolerance signature_ri
          maximum_voxels close_holes \
          memory_limit verbose statistics segmentation_method decomposition_strategy exit_threshold \
          core_face_selection peak_face_rule stump_boundary_ratio max_depth part_exit_threshold segmentation_hierarchy core_region_slack consensus_grids cut_window concave_cut_share \
-         min_part_size max_part_fraction refine_boundaries \
+         min_part_size max_part_fraction refine_boundaries coarse_faces \
          refinement_band refinement_convex_weight refinement_edge_length_weighting refinement_denoised_creases denoised_geodesics gorelick_fraction \
          segmentation_statistics signature_map decomposition_log vertex_point_map; do
   grep -q "<code>[^<]*\b$p\b" "$reference" || { echo "FAIL: named parameter $p not in the reference"; fail=1; }

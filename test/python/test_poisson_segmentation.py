@@ -117,6 +117,21 @@ def test_hierarchy_and_statistics(torso):
     assert len(only_stats) == 2 and isinstance(only_stats[1], dict)
 
 
+def test_a_large_mesh_is_decomposed_on_a_copy(torso):
+    """The generated torso's 56,024 faces are above twice a copy of 10,000: the limbs are
+    those of the mesh itself, and the statistics name the copy."""
+    v, f = ps.read(str(torso[0]))
+    labels, stats = ps.segment(v, f, coarse_faces=10000, consensus_grids=1, return_statistics=True)
+    assert 0 < stats["simplified_faces"] <= 10001
+    assert labels.max() == torso[1].max()
+    # Each part of the copy's labels lies in one of the tool's (the numbering may differ).
+    same = sum(np.bincount(torso[1][labels == l]).max() for l in range(labels.max() + 1))
+    assert same > 0.95 * len(f)
+    assert ps.segment(v, f, return_statistics=True)[1]["simplified_faces"] == 0
+    with pytest.raises(ValueError, match=r"\[keyword coarse_faces\]"):
+        ps.segment(v, f, coarse_faces=10)
+
+
 def test_read_keeps_polygons(tmp_path):
     (tmp_path / "q.off").write_text("OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n")
     v, f = ps.read(str(tmp_path / "q.off"))

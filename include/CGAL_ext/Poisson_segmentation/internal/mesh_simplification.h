@@ -64,23 +64,25 @@ struct Plane_quadric
   }
 };
 
-// The link condition of an interior edge (a, b) of a closed triangle neighbourhood: a and b
-// have no common neighbour but the two opposite corners, and those two are not joined (that
-// would close a tetrahedron); `stamp` (by vertex) holds no `round` before the call.
+// The link condition of an interior edge (a, b) of a closed triangle neighbourhood (Dey et al.):
+// a and b have no common neighbour but the two opposite corners x and y, and the triangles
+// (a, x, y) and (b, x, y) are not both there (a tetrahedron, whose collapse leaves two faces
+// on one another). `stamp` (by vertex) holds no `round` before the call.
 inline bool satisfies_link_condition(const Simplified_surface& m, Simplified_surface::Halfedge_index ab,
                                      std::vector<std::size_t>& stamp, std::size_t round)
 {
   const auto a = m.source(ab), b = m.target(ab);
-  const auto x = m.target(m.next(ab)), y = m.target(m.next(m.opposite(ab)));
-  if(x == y) return false;
-  for(auto v : CGAL::vertices_around_target(m.halfedge(a), m)) stamp[v] = round;
-  std::size_t common = 0;
-  for(auto v : CGAL::vertices_around_target(m.halfedge(b), m))
+  if(m.target(m.next(ab)) == m.target(m.next(m.opposite(ab)))) return false;
+  std::size_t valence_a = 0, valence_b = 0, common = 0;
+  for(auto v : CGAL::vertices_around_target(m.halfedge(a), m)) {
+    stamp[v] = round;
+    ++valence_a;
+  }
+  for(auto v : CGAL::vertices_around_target(m.halfedge(b), m)) {
+    ++valence_b;
     if(stamp[v] == round) ++common;
-  if(common != 2) return false;
-  for(auto v : CGAL::vertices_around_target(m.halfedge(x), m))
-    if(v == y) return false;
-  return true;
+  }
+  return common == 2 && (valence_a > 3 || valence_b > 3);
 }
 
 // Whether moving vertex `v` to `p` keeps every face around it that survives the collapse of
@@ -152,15 +154,27 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
       const double l = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
       candidates.push_back({std::nearbyint(l / length_unit), e});
     }
-    // Each collapse takes two faces; the shortest quarter of the edges (at least three times
-    // what is needed) are tried, shortest first.
+    // Each collapse takes two faces; the shortest quarter of the edges (at least what is
+    // needed) are tried. On a large mesh in the order of the edges, which keeps the walk through
+    // memory local (shortest first, the random order of a scan's edges cost a third more time);
+    // near the target shortest first, so that the last collapses are spread evenly.
     const std::size_t needed = (faces - target_faces + 1) / 2;
-    const std::size_t tried = (std::max)(3 * needed, candidates.size() / 4);
+    const std::size_t tried = (std::max)(needed, candidates.size() / 4);
     if(candidates.size() > tried) {
-      std::nth_element(candidates.begin(), candidates.begin() + tried, candidates.end(), shorter);
-      candidates.resize(tried);
+      if(faces > 4 * target_faces) {
+        std::vector<double> lengths(candidates.size());
+        for(std::size_t i = 0; i < candidates.size(); ++i) lengths[i] = candidates[i].length;
+        std::nth_element(lengths.begin(), lengths.begin() + static_cast<long>(tried), lengths.end());
+        const double longest = lengths[tried];
+        candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                        [&](const Candidate& c) { return c.length > longest; }),
+                         candidates.end());
+      } else {
+        std::nth_element(candidates.begin(), candidates.begin() + static_cast<long>(tried), candidates.end(), shorter);
+        candidates.resize(tried);
+      }
     }
-    std::sort(candidates.begin(), candidates.end(), shorter);
+    if(faces <= 4 * target_faces) std::sort(candidates.begin(), candidates.end(), shorter);
     std::fill(collapsed_this_pass.begin(), collapsed_this_pass.end(), 0);
     std::size_t done = 0;
     for(const Candidate& c : candidates) {
@@ -194,9 +208,10 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
   return merged_into;
 }
 
-/// The copy's face nearest (by the distance of its triangle to the face's centroid) to each
-/// face of `g`, among the faces around the vertices its corners were merged into; a face that
-/// survived is its own. Faces with fewer than three corners get the copy's face of their first.
+/// The copy's face nearest (centroid to centroid) to each face of `g`, among the faces around
+/// the vertices its corners were merged into; a face that survived is its own. The distance to
+/// the triangle chose better only where the copy's faces are needles, and the refinement on the
+/// mesh moves the boundaries by more than that (it cost a fifth of the simplification).
 inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface& m, const Mesh_geometry& g,
                                                         const std::vector<std::size_t>& merged_into, unsigned threads)
 {
@@ -230,9 +245,8 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
       double best = std::numeric_limits<double>::infinity();
       for(Face h : around) {
         const auto e = m.halfedge(h);
-        const Simplification_kernel::Triangle_3 t(m.point(m.source(e)), m.point(m.target(e)),
-                                                  m.point(m.target(m.next(e))));
-        const double d = CGAL::squared_distance(centroid, t);
+        const double d = CGAL::squared_distance(
+            centroid, CGAL::centroid(m.point(m.source(e)), m.point(m.target(e)), m.point(m.target(m.next(e)))));
         if(d < best) {
           best = d;
           nearest[f] = static_cast<std::size_t>(h);
