@@ -105,7 +105,8 @@ inline bool keeps_faces_upright(const Simplified_surface& m, Simplified_surface:
 }
 
 /// Collapses the shortest interior edges of `m` until it has at most `target_faces` faces, or
-/// no edge can go: passes over the edges by length, each vertex collapsed at most once a pass
+/// no edge can go: passes over the shortest quarter of the edges, each vertex collapsed at most
+/// once a pass
 /// (so that the triangles grow evenly), the link condition kept (the topology stays), no face
 /// turned by more than 60 degrees, the surviving vertex placed at whichever end the merged
 /// quadric prefers (a crease keeps its vertices), border vertices kept. Lengths are compared
