@@ -147,19 +147,17 @@ def main():
                    f"{r['read']:.3f} | {r['ours_wall']:.3f} / {r['sdf_wall']:.2f} | {r['sdf_wall'] / r['ours_wall']:.0f}x | "
                    f"{r['ours_cpu']:.2f}, {1e6 * r['ours_wall'] / r['faces']:.1f}, "
                    f"{'a copy of ' + str(r['simplified']) + ' faces' if r['simplified'] else 'the mesh'} |")
-    rows_sdf = [r for r in rows if not math.isnan(r["sdf"])]
-    if len(rows_sdf) >= 2:
-        rows, all_rows = rows_sdf, rows
-        faces = [r["faces"] for r in rows]
+    both = [r for r in rows if not math.isnan(r["sdf"])]  # the meshes SDF ran on
+    if len(both) >= 2:
+        faces = [r["faces"] for r in both]
         out.append("")
-        out.append(f"Growth with the face count (time ~ faces^b): ours b = {slope(faces, [r['ours'] - r['read'] for r in rows]):.2f}, "
-                   f"SDF b = {slope(faces, [r['sdf'] - r['read'] for r in rows]):.2f}; "
-                   f"median SDF/ours {statistics.median((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x, "
-                   f"smallest {min((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in rows):.0f}x. "
+        out.append(f"Growth with the face count (time ~ faces^b): ours b = {slope(faces, [r['ours'] - r['read'] for r in both]):.2f}, "
+                   f"SDF b = {slope(faces, [r['sdf'] - r['read'] for r in both]):.2f}; "
+                   f"median SDF/ours {statistics.median((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in both):.0f}x, "
+                   f"smallest {min((r['sdf'] - r['read']) / (r['ours'] - r['read']) for r in both):.0f}x. "
                    f"Whole process (as a user runs it, read and process start included): median SDF/ours "
-                   f"{statistics.median(r['sdf_wall'] / r['ours_wall'] for r in rows):.0f}x, "
-                   f"smallest {min(r['sdf_wall'] / r['ours_wall'] for r in rows):.0f}x.")
-        rows = all_rows
+                   f"{statistics.median(r['sdf_wall'] / r['ours_wall'] for r in both):.0f}x, "
+                   f"smallest {min(r['sdf_wall'] / r['ours_wall'] for r in both):.0f}x.")
     if plot:
         draw(rows, plot)
     text = "\n".join(out) + "\n"

@@ -28,20 +28,6 @@
 namespace CGAL_ext {
 namespace internal {
 
-/// The labels of a whole mesh: the grids' consensus, or one grid's segmentation.
-template <typename TriangleMesh, typename NamedParameters>
-std::vector<int> segment_mesh(const TriangleMesh& tm, const Segmentation_settings& settings, const NamedParameters& np,
-                              Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
-                              std::vector<Segmented_part>* hierarchy, Poisson_signature_result& r)
-{
-  if(settings.consensus_grids > 1 && settings.method == Segmentation_method::RECURSIVE_POISSON)
-    return consensus_segmentation(tm, settings, np, stats, log, hierarchy, r);
-  r = compute_poisson_signature(tm, np, settings.signature);
-  stats.signature = r.statistics;
-  stats.consensus_resolution = settings.signature.resolution;
-  return segment_components(tm, r, settings, np, stats, log, hierarchy);
-}
-
 /// Whether `tm` is decomposed on a simplified copy: more than twice `coarse_faces` faces.
 template <typename TriangleMesh>
 bool decomposed_coarse_to_fine(const TriangleMesh& tm, const Segmentation_settings& s)

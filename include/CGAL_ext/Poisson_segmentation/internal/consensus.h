@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Segmentations on several grids, one answer: each grid's decisions (Otsu's split, the exit
 // test, the stump rule) can flip on a small change of the geometry, so the labels kept are those
-// of the grid whose segmentation agrees best with all the others' (the medoid).
+// of the grid whose segmentation agrees best with all the others' (the medoid). `segment_mesh`
+// chooses between the vote and one grid.
 
 #ifndef CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CONSENSUS_H
 #define CGAL_EXT_POISSON_SEGMENTATION_INTERNAL_CONSENSUS_H
@@ -239,6 +240,20 @@ std::vector<int> consensus_segmentation(const TriangleMesh& tm, const Segmentati
   if(log) *log = std::move(g.log);
   if(hierarchy) *hierarchy = std::move(g.hierarchy);
   return std::move(g.label);
+}
+
+/// The labels of a whole mesh: the grids' consensus, or one grid's segmentation.
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<int> segment_mesh(const TriangleMesh& tm, const Segmentation_settings& settings, const NamedParameters& np,
+                              Poisson_segmentation_statistics& stats, std::vector<Decomposition_step>* log,
+                              std::vector<Segmented_part>* hierarchy, Poisson_signature_result& r)
+{
+  if(settings.consensus_grids > 1 && settings.method == Segmentation_method::RECURSIVE_POISSON)
+    return consensus_segmentation(tm, settings, np, stats, log, hierarchy, r);
+  r = compute_poisson_signature(tm, np, settings.signature);
+  stats.signature = r.statistics;
+  stats.consensus_resolution = settings.signature.resolution;
+  return segment_components(tm, r, settings, np, stats, log, hierarchy);
 }
 
 } // namespace internal

@@ -224,9 +224,8 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
     std::vector<Face> around;
     for(std::size_t f = begin; f < end; ++f) {
       const auto& corners = g.faces[f];
-      if(corners.empty()) continue;
-      const Face same(static_cast<Simplified_surface::size_type>(f));
-      if(f < m.number_of_faces() + m.number_of_removed_faces() && !m.is_removed(same)) {
+      // The copy was made face for face from `g`: face f of the mesh is face f of the copy.
+      if(!m.is_removed(Face(static_cast<Simplified_surface::size_type>(f)))) {
         nearest[f] = f;
         continue;
       }
