@@ -2,16 +2,13 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One binary for the whole suite: CGAL's templates compile slowly, so files are few and large.
-add_executable(poisson_tests test_voxelize.cpp test_poisson_solver.cpp test_signature.cpp test_decomposition.cpp test_consensus.cpp test_segmentation.cpp test_coarse_to_fine.cpp
-                            test_metrics.cpp test_robustness.cpp test_mesh_readers.cpp test_concurrency.cpp)
+add_executable(poisson_tests test_segmentation.cpp test_decomposition.cpp test_signature.cpp test_voxelize.cpp test_metrics.cpp test_concurrency.cpp
+                             test_coarse_to_fine.cpp test_consensus.cpp test_robustness.cpp test_poisson_solver.cpp test_mesh_readers.cpp)
 target_link_libraries(poisson_tests PRIVATE CGAL_ext_tools GTest::gtest GTest::gtest_main)
-# Compiled as two unity sources, one per core: each file instantiates the same inline
-# pipeline (GCC -O3: about 21 CPU minutes as eleven files, 10.5 as two).
-set_target_properties(poisson_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(test_segmentation.cpp test_decomposition.cpp test_signature.cpp test_voxelize.cpp
-                            test_metrics.cpp test_concurrency.cpp PROPERTIES UNITY_GROUP first_half)
-set_source_files_properties(test_coarse_to_fine.cpp test_consensus.cpp test_robustness.cpp test_poisson_solver.cpp
-                            test_mesh_readers.cpp PROPERTIES UNITY_GROUP second_half)
+# Compiled as two unity sources (the first six files listed, then the other five), one per core:
+# each file instantiates the same inline pipeline (GCC -O3: about 21 CPU minutes as eleven
+# files, 10.5 as two).
+set_target_properties(poisson_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
 if(CGAL_EXT_SAMPLE_MESH_DIR)
   target_compile_definitions(poisson_tests PRIVATE CGAL_EXT_SAMPLE_MESH_DIR="${CGAL_EXT_SAMPLE_MESH_DIR}")
 endif()
