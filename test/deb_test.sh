@@ -19,7 +19,8 @@ root="$work/root/usr"
 test -f "$root/include/CGAL_ext/poisson_segmentation.h"
 test -f "$root/lib/cmake/CGAL_ext/CGAL_extConfig.cmake"
 test -x "$root/bin/poisson_segment"
-cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$root" >/dev/null
+# At -O1: this tests the package, not the optimizer, and CGAL's templates compile in less time.
+cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$root" -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" >/dev/null
 cmake --build "$work/outside" >/dev/null
 "$root/bin/poisson_segment" --ply "$work/torso.ply" >/dev/null
 "$work/outside/uses_cgal_ext" "$work/torso.ply" 6

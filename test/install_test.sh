@@ -10,7 +10,8 @@ cmake --install "$build" --prefix "$work/prefix" >/dev/null
 test -f "$work/prefix/lib/cmake/CGAL_ext/CGAL_extConfig.cmake"
 test -f "$work/prefix/include/CGAL_ext/poisson_segmentation.h"
 test -x "$work/prefix/bin/poisson_segment"
-cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$work/prefix" >/dev/null
+# At -O1: this tests the package, not the optimizer, and CGAL's templates compile in less time.
+cmake -S "$here/outside_project" -B "$work/outside" -DCMAKE_PREFIX_PATH="$work/prefix" -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" >/dev/null
 cmake --build "$work/outside" >/dev/null
 # The installed tool's generated torso with five limbs: six parts.
 "$work/prefix/bin/poisson_segment" --ply "$work/torso.ply" >/dev/null
