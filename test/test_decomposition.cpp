@@ -130,6 +130,7 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
     if(step.concave_share < 0) continue;
     ++judged;
     EXPECT_LT(step.concave_share, CGAL_ext::defaults::concave_cut_share);
+    EXPECT_LT(step.concave_turning, CGAL_ext::defaults::concave_turning_degrees);
     EXPECT_STREQ(step.reason, "the cut lies on no concave crease");
   }
   EXPECT_GT(judged, 0u);
@@ -140,7 +141,9 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
   std::size_t cuts = 0;
   for(const auto& step : log) {
     cuts += step.cut;
-    if(step.cut && step.extends_part == 0) EXPECT_GE(step.concave_share, CGAL_ext::defaults::concave_cut_share);
+    if(step.cut && step.extends_part == 0)
+      EXPECT_TRUE(step.concave_share >= CGAL_ext::defaults::concave_cut_share ||
+                  step.concave_turning >= CGAL_ext::defaults::concave_turning_degrees);
   }
   EXPECT_GE(cuts, 4u);
 }

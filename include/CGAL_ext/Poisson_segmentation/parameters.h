@@ -333,6 +333,13 @@ constexpr double concave_cut_share = 0.3;
 /// mesh denoised by this many pairs of Taubin's steps along the normals (vertex noise far below
 /// the features would otherwise crease every flat face).
 constexpr double concave_crease_degrees = 5;
+/// A cut the share refuses is kept all the same when the surface turns inwards across it by at
+/// least this many degrees, on average along it, within a strip of `concave_turning_window`
+/// times the square root of the branch's area somewhere in the refinement's band: a fillet or a
+/// crease whose single edges fold too little (a CAD block's boss, a hip). Chosen on the PSB by
+/// 5-fold cross-validation (doc/measurements.md, "The crease test").
+constexpr double concave_turning_degrees = 15;
+constexpr double concave_turning_window = 0.05;
 constexpr int crease_denoising_steps = 6;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;

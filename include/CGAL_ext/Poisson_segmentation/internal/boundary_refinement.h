@@ -248,11 +248,56 @@ inline double maximum_flow(Refinement_workspace& w, std::size_t vertices, std::s
                                            source, sink);
 }
 
+/// The most the surface turns inwards across the cut of part `part` within any strip of
+/// `window` (in the distances' unit) among the band faces `faces` (`node` >= 0 on them), summed
+/// over the strip's dual edges: each edge's dihedral angle on the denoised surface (concave
+/// positive) times its shared edge's length times the squared cosine between the dual edge and
+/// the direction away from the cut (an edge of the cut itself counts whole). Per unit length of
+/// the cut, that is the angle by which the surface turns across it: a crease or a fillet of any
+/// triangulation turns by the same angle, a limb's roundness (folds along the cut) counts
+/// nothing, and noise folds both ways and cancels. `distance` is from the cut, on both sides.
+inline double strongest_concave_turning(const Dual_graph& d, const std::vector<int>& label, int part,
+                                        const std::vector<std::size_t>& faces, const std::vector<long>& node,
+                                        const std::vector<double>& distance, double window)
+{
+  std::vector<std::pair<double, double>> folds; // (offset from the cut, the part's side negative; turning)
+  auto offset = [&](std::size_t f) { return label[f] == part ? -distance[f] : distance[f]; };
+  for(std::size_t f : faces)
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+      if(node[g] < 0 || g < f) return; // each edge of the band once
+      double weight = 1;
+      if((label[f] == part) == (label[g] == part) && e.length > 0) {
+        const double away = (distance[g] - distance[f]) / e.length;
+        weight = (std::min)(1.0, away * away);
+      }
+      const double angle = std::acos((std::max)(-1.0f, (std::min)(1.0f, e.denoised_cos_angle)));
+      folds.emplace_back(0.5 * (offset(f) + offset(g)), (e.denoised_concave ? angle : -angle) * weight * e.shared_edge_length);
+    });
+  std::sort(folds.begin(), folds.end());
+  double sum = 0, best = 0;
+  std::size_t first = 0;
+  for(std::size_t k = 0; k < folds.size(); ++k) {
+    sum += folds[k].second;
+    while(folds[k].first - folds[first].first > window) sum -= folds[first++].second;
+    best = (std::max)(best, sum);
+  }
+  return best;
+}
+
+/// What `refine_in_region` measures of the band before it cuts it, when asked.
+struct Band_turning
+{
+  double window = 0; ///< of `strongest_concave_turning`, in the distances' unit
+  double turning = 0; ///< its result; 0 for a band of fewer than two faces
+};
+
 /// Refines the boundary of part `part` within `r` (see `refine_part_boundary`); `w` is a
-/// workspace on `d`. The band's faces, by index, are appended to `band_faces` when given.
+/// workspace on `d`. The band's faces, by index, are appended to `band_faces` when given, and
+/// its turning across the cut is measured into `turning` when given.
 inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>& label, int part,
                                           const Refinement_region& r, const Refinement_parameters& p,
-                                          Refinement_workspace& w, std::vector<std::size_t>* band_faces = nullptr)
+                                          Refinement_workspace& w, std::vector<std::size_t>* band_faces = nullptr,
+                                          Band_turning* turning = nullptr)
 {
   Refinement_report report;
   report.part = part;
@@ -270,6 +315,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
   for(std::size_t i = 0; i < faces.size(); ++i) w.node[faces[i]] = static_cast<long>(i);
+  if(turning) turning->turning = strongest_concave_turning(d, label, part, faces, w.node, distance, turning->window);
 
   build_flow_network(d, label, part, *r.region, distance, p, w);
   const std::size_t source = faces.size();
@@ -312,10 +358,14 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
 /// the main part) once made a part labelled `tentative` and refined against the rest of the main
 /// part. `remaining` marks the main part (label 0), `remaining_faces` counts it; `w` is a
 /// workspace on `d`. Works on the branch and the refinement band only, so that judging a cut
-/// costs in proportion to the branch, not the mesh; `label` is left as it was.
+/// costs in proportion to the branch, not the mesh; `label` is left as it was. With
+/// `turning_degrees`, also the band's strongest turning across the unrefined cut within a strip
+/// of `turning_window` times the square root of the branch's area (`strongest_concave_turning`),
+/// per unit length of that cut, in degrees.
 inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
                                     const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
-                                    const Refinement_parameters& p, double crease_degrees, Refinement_workspace& w)
+                                    const Refinement_parameters& p, double crease_degrees, Refinement_workspace& w,
+                                    double* turning_degrees = nullptr, double turning_window = 0)
 {
   Refinement_region r;
   r.region = &remaining;
@@ -325,16 +375,22 @@ inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label
     label[f] = tentative;
     r.part_area += d.area[f];
   }
+  double cut_length = 0;
   for(std::size_t f : branch)
-    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
+    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
       if(label[g] != 0) return;
+      cut_length += e.shared_edge_length;
       r.boundary.push_back(f);
       r.boundary.push_back(g);
     });
   std::sort(r.boundary.begin(), r.boundary.end());
   r.boundary.erase(std::unique(r.boundary.begin(), r.boundary.end()), r.boundary.end());
   std::vector<std::size_t> band;
-  refine_in_region(d, label, tentative, r, p, w, &band);
+  Band_turning turning;
+  turning.window = turning_window * std::sqrt(r.part_area) / d.length_unit;
+  refine_in_region(d, label, tentative, r, p, w, &band, turning_degrees ? &turning : nullptr);
+  if(turning_degrees)
+    *turning_degrees = cut_length > 0 ? turning.turning / cut_length * (180 / 3.14159265358979323846) : 0.0;
 
   // The refined part lies within the branch and the band.
   std::vector<std::size_t> touched;
