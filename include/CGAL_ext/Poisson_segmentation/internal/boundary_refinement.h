@@ -91,6 +91,8 @@ struct Refinement_workspace
       predecessor;
   std::vector<boost::default_color_type> colour;
   std::vector<std::size_t> flow_distance;
+  std::vector<double> fold;                         ///< per band face, of `strongest_concave_turning`
+  std::vector<std::pair<double, double>> profile;   ///< its faces by offset from the cut
 };
 
 /// The half-widths of the band on the part's side and the main part's: `band` times the square
@@ -249,19 +251,21 @@ inline double maximum_flow(Refinement_workspace& w, std::size_t vertices, std::s
 }
 
 /// The most the surface turns inwards across the cut of part `part` within any strip of
-/// `window` (in the distances' unit) among the band faces `faces` (`node` >= 0 on them), summed
-/// over the strip's dual edges: each edge's dihedral angle on the denoised surface (concave
-/// positive) times its shared edge's length times the squared cosine between the dual edge and
-/// the direction away from the cut (an edge of the cut itself counts whole). Per unit length of
-/// the cut, that is the angle by which the surface turns across it: a crease or a fillet of any
+/// `window` (in the distances' unit) of the band, summed over the strip's dual edges: each
+/// edge's dihedral angle on the denoised surface (concave positive) times its shared edge's
+/// length times the squared cosine between the dual edge and the direction away from the cut
+/// (an edge of the cut itself counts whole), half at each of its faces. Per unit length of the
+/// cut, that is the angle by which the surface turns across it: a crease or a fillet of any
 /// triangulation turns by the same angle, a limb's roundness (folds along the cut) counts
-/// nothing, and noise folds both ways and cancels. `distance` is from the cut, on both sides.
+/// nothing, and noise folds both ways and cancels. The band is the faces of `w.search`'s settled
+/// ones with `w.node` >= 0, at their distance from the cut (the part's side negative).
 inline double strongest_concave_turning(const Dual_graph& d, const std::vector<int>& label, int part,
-                                        const std::vector<std::size_t>& faces, const std::vector<long>& node,
-                                        const std::vector<double>& distance, double window)
+                                        const std::vector<std::size_t>& faces, double window, Refinement_workspace& w)
 {
-  std::vector<std::pair<double, double>> folds; // (offset from the cut, the part's side negative; turning)
-  auto offset = [&](std::size_t f) { return label[f] == part ? -distance[f] : distance[f]; };
+  const std::vector<long>& node = w.node;
+  const std::vector<double>& distance = w.search.distances();
+  std::vector<double>& fold = w.fold;
+  fold.assign(faces.size(), 0.0);
   for(std::size_t f : faces)
     d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
       if(node[g] < 0 || g < f) return; // each edge of the band once
@@ -271,14 +275,23 @@ inline double strongest_concave_turning(const Dual_graph& d, const std::vector<i
         weight = (std::min)(1.0, away * away);
       }
       const double angle = std::acos((std::max)(-1.0f, (std::min)(1.0f, e.denoised_cos_angle)));
-      folds.emplace_back(0.5 * (offset(f) + offset(g)), (e.denoised_concave ? angle : -angle) * weight * e.shared_edge_length);
+      const double half = 0.5 * (e.denoised_concave ? angle : -angle) * weight * e.shared_edge_length;
+      fold[static_cast<std::size_t>(node[f])] += half;
+      fold[static_cast<std::size_t>(node[g])] += half;
     });
-  std::sort(folds.begin(), folds.end());
+  // The faces by offset from the cut, without a sort: the search settles them by distance.
+  std::vector<std::pair<double, double>>& profile = w.profile;
+  profile.clear();
+  const std::vector<std::size_t>& settled = w.search.settled();
+  for(auto f = settled.rbegin(); f != settled.rend(); ++f)
+    if(node[*f] >= 0 && label[*f] == part) profile.emplace_back(-distance[*f], fold[static_cast<std::size_t>(node[*f])]);
+  for(std::size_t f : settled)
+    if(node[f] >= 0 && label[f] != part) profile.emplace_back(distance[f], fold[static_cast<std::size_t>(node[f])]);
   double sum = 0, best = 0;
   std::size_t first = 0;
-  for(std::size_t k = 0; k < folds.size(); ++k) {
-    sum += folds[k].second;
-    while(folds[k].first - folds[first].first > window) sum -= folds[first++].second;
+  for(std::size_t k = 0; k < profile.size(); ++k) {
+    sum += profile[k].second;
+    while(profile[k].first - profile[first].first > window) sum -= profile[first++].second;
     best = (std::max)(best, sum);
   }
   return best;
@@ -315,7 +328,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
   for(std::size_t i = 0; i < faces.size(); ++i) w.node[faces[i]] = static_cast<long>(i);
-  if(turning) turning->turning = strongest_concave_turning(d, label, part, faces, w.node, distance, turning->window);
+  if(turning) turning->turning = strongest_concave_turning(d, label, part, faces, turning->window, w);
 
   build_flow_network(d, label, part, *r.region, distance, p, w);
   const std::size_t source = faces.size();
