@@ -135,7 +135,9 @@ std::vector<Parameter_option> make_table()
                      0, 0.9));
   t.push_back(ranged(row("concave_cut_share", "--concave-share", "S",
                          "keep a cut only if S of its refined boundary lies on concave creases\n(edges folded inwards "
-                         "by more than " + number_text(D::concave_crease_degrees) + " degrees)" + d +
+                         "by more than " + number_text(D::concave_crease_degrees) +
+                             " degrees) or the surface\nturns inwards across it by " +
+                             number_text(D::concave_turning_degrees) + " degrees" + d +
                              number_text(D::concave_cut_share) + "; 0: no test)",
                          &V::concave_cut_share, "experimental"),
                      0, 1));
