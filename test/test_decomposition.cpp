@@ -239,6 +239,92 @@ TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
   }
 }
 
+namespace {
+
+// A polycube of unit cells (x, y, z), each cell's exposed sides split into n x n squares of two
+// triangles, outward.
+tools::Triangle_soup polycube(const std::vector<std::array<int, 3>>& cells, int n)
+{
+  tools::Triangle_soup soup;
+  std::map<std::array<long, 3>, std::size_t> index;
+  auto vertex = [&](std::array<long, 3> p) {
+    auto it = index.emplace(p, soup.points.size());
+    if(it.second) soup.points.push_back({double(p[0]) / n, double(p[1]) / n, double(p[2]) / n});
+    return it.first->second;
+  };
+  auto filled = [&](std::array<int, 3> c) { return std::find(cells.begin(), cells.end(), c) != cells.end(); };
+  for(const auto& c : cells)
+    for(int axis = 0; axis < 3; ++axis)
+      for(int side : {-1, 1}) {
+        std::array<int, 3> next = c;
+        next[axis] += side;
+        if(filled(next)) continue;
+        // (u, v, axis) is right-handed for side +1; swapped for side -1, so the normal points out.
+        int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        if(side < 0) std::swap(u, v);
+        for(int i = 0; i < n; ++i)
+          for(int j = 0; j < n; ++j) {
+            auto corner = [&](int di, int dj) {
+              std::array<long, 3> p;
+              p[axis] = long(c[axis] + (side > 0 ? 1 : 0)) * n;
+              p[u] = long(c[u]) * n + i + di;
+              p[v] = long(c[v]) * n + j + dj;
+              return vertex(p);
+            };
+            const std::size_t a = corner(0, 0), b = corner(1, 0), q = corner(1, 1), d = corner(0, 1);
+            soup.triangles.push_back({a, b, q});
+            soup.triangles.push_back({a, q, d});
+          }
+      }
+  soup.labels.assign(soup.triangles.size(), 0);
+  return soup;
+}
+
+// The crease test's turning across the cut x = 1 of a polycube (the faces beyond it judged as
+// a branch), in degrees, and the refined cut's concave share.
+std::pair<double, double> turning_at_x1(const std::vector<std::array<int, 3>>& cells, int n)
+{
+  const Mesh m = to_mesh(polycube(cells, n));
+  const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
+  const auto dual = dual_graph_for(m, geometry, CGAL::parameters::default_values());
+  const std::size_t faces = dual.number_of_faces();
+  std::vector<int> label(faces, 0);
+  std::vector<char> remaining(faces, 1);
+  std::vector<std::size_t> branch;
+  for(std::size_t f = 0; f < faces; ++f)
+    if(dual.centroid[f][0] > 1 + 1e-9) branch.push_back(f);
+  CGAL_ext::internal::Refinement_parameters rp;
+  CGAL_ext::internal::Refinement_workspace workspace(dual);
+  double turning = -1;
+  const double share = CGAL_ext::internal::refined_concave_share(
+      dual, label, branch, remaining, faces, 1, rp, CGAL_ext::defaults::concave_crease_degrees, workspace, &turning,
+      CGAL_ext::defaults::concave_turning_window);
+  return {turning, share};
+}
+} // namespace
+
+TEST(Segmentation, TheTurningOfACutSeesCreasesThatTheShareMisses)
+{
+  // Polycubes cut at x = 1. A straight box turns by nothing there. An L's arm: a quarter of the
+  // cut runs along the 90-degree inner corner, so the surface turns by 22.5 degrees on average,
+  // read low on a coarse mesh (its denoised crease spreads beyond the window), and the refined
+  // share is that quarter. A T's arm has two such corners: 45 degrees, kept by the turning.
+  for(int n : {4, 8, 16}) {
+    const auto box = turning_at_x1({{0, 0, 0}, {1, 0, 0}}, n);
+    const auto l = turning_at_x1({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, n);
+    const auto t = turning_at_x1({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}}, n);
+    EXPECT_LT(box.first, 1.0) << n;
+    EXPECT_EQ(box.second, 0.0) << n;
+    EXPECT_GT(l.first, 5.0) << n;
+    EXPECT_LT(l.first, 22.5) << n;
+    EXPECT_NEAR(l.second, 0.25, 1e-9) << n;
+    EXPECT_LT(l.second, CGAL_ext::defaults::concave_cut_share) << n;
+    EXPECT_GT(t.first, l.first + 10) << n;
+    EXPECT_GE(t.first, CGAL_ext::defaults::concave_turning_degrees) << n;
+    EXPECT_LT(t.first, 45.0) << n;
+  }
+}
+
 TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
 {
   // Paths of equal length (a regular triangulation has many) stay exactly equal in a turned

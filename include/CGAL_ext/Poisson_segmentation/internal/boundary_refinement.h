@@ -255,9 +255,9 @@ inline double maximum_flow(Refinement_workspace& w, std::size_t vertices, std::s
 /// edge's dihedral angle on the denoised surface (concave positive) times its shared edge's
 /// length times the squared cosine between the dual edge and the direction away from the cut
 /// (an edge of the cut itself counts whole), half at each of its faces. Per unit length of the
-/// cut, that is the angle by which the surface turns across it: a crease or a fillet of any
-/// triangulation turns by the same angle, a limb's roundness (folds along the cut) counts
-/// nothing, and noise folds both ways and cancels. The band is the faces of `w.search`'s settled
+/// cut, that is about the angle by which the surface turns across it (less on a coarse mesh,
+/// whose denoised creases spread beyond the window), a limb's roundness (folds along the cut)
+/// counts nothing, and noise folds both ways and cancels. The band is the faces of `w.search`'s settled
 /// ones with `w.node` >= 0, at their distance from the cut (the part's side negative).
 inline double strongest_concave_turning(const Dual_graph& d, const std::vector<int>& label, int part,
                                         const std::vector<std::size_t>& faces, double window, Refinement_workspace& w)
