@@ -127,7 +127,7 @@ TEST(Segmentation, AConvexShapeHasNoConcaveCreaseToCutAt)
   std::size_t judged = 0;
   for(const auto& step : log) {
     EXPECT_FALSE(step.cut);
-    if(step.concave_share < 0) continue;
+    if(step.concave_turning < 0) continue;
     ++judged;
     EXPECT_LT(step.concave_share, CGAL_ext::defaults::concave_cut_share);
     EXPECT_LT(step.concave_turning, CGAL_ext::defaults::concave_turning_degrees);
@@ -281,8 +281,10 @@ tools::Triangle_soup polycube(const std::vector<std::array<int, 3>>& cells, int 
 }
 
 // The crease test's turning across the cut x = 1 of a polycube (the faces beyond it judged as
-// a branch), in degrees, and the refined cut's concave share.
-std::pair<double, double> turning_at_x1(const std::vector<std::array<int, 3>>& cells, int n)
+// a branch), in degrees, and the refined cut's concave share (-1 when the turning reaches
+// `enough`, which skips the refinement).
+std::pair<double, double> turning_at_x1(const std::vector<std::array<int, 3>>& cells, int n,
+                                        double enough = std::numeric_limits<double>::infinity())
 {
   const Mesh m = to_mesh(polycube(cells, n));
   const auto geometry = CGAL_ext::internal::read_mesh_geometry(m, CGAL::parameters::default_values());
@@ -298,7 +300,7 @@ std::pair<double, double> turning_at_x1(const std::vector<std::array<int, 3>>& c
   double turning = -1;
   const double share = CGAL_ext::internal::refined_concave_share(
       dual, label, branch, remaining, faces, 1, rp, CGAL_ext::defaults::concave_crease_degrees, workspace, &turning,
-      CGAL_ext::defaults::concave_turning_window);
+      CGAL_ext::defaults::concave_turning_window, enough);
   return {turning, share};
 }
 } // namespace
@@ -322,6 +324,12 @@ TEST(Segmentation, TheTurningOfACutSeesCreasesThatTheShareMisses)
     EXPECT_GT(t.first, l.first + 10) << n;
     EXPECT_GE(t.first, CGAL_ext::defaults::concave_turning_degrees) << n;
     EXPECT_LT(t.first, 45.0) << n;
+    // The crease test does not refine a cut that the turning keeps; the turning is the same.
+    const double enough = CGAL_ext::defaults::concave_turning_degrees;
+    EXPECT_EQ(turning_at_x1({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}}, n, enough), std::make_pair(t.first, -1.0));
+    EXPECT_EQ(turning_at_x1({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, n, enough),
+              std::make_pair(l.first, l.first >= enough ? -1.0 : l.second))
+        << n;
   }
 }
 

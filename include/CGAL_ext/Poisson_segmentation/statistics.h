@@ -50,7 +50,8 @@ struct Decomposition_step
   bool cut = false;            ///< faces were cut off the main part
   int extends_part = 0;        ///< > 0: the cut extends this earlier part (a stump), no new part
   std::size_t part_faces = 0;  ///< faces of the part made, or of the branch given up
-  double concave_share = -1;   ///< share of the refined cut on concave creases; -1: not judged
+  /// share of the refined cut on concave creases; -1: not judged, or kept by the turning alone
+  double concave_share = -1;
   double concave_turning = -1; ///< degrees the surface turns inwards across the cut; -1: not judged
   const char* reason = "";     ///< why no part was made
   int level = 1;               ///< 1 on the component, 2 within a part of level 1, ...

@@ -301,7 +301,11 @@ inline double strongest_concave_turning(const Dual_graph& d, const std::vector<i
 struct Band_turning
 {
   double window = 0; ///< of `strongest_concave_turning`, in the distances' unit
+  /// A turning of at least this much decides the question the cut was refined for: the band is
+  /// then left uncut (`cut_skipped`), which saves the maximum flow.
+  double enough = std::numeric_limits<double>::infinity();
   double turning = 0; ///< its result; 0 for a band of fewer than two faces
+  bool cut_skipped = false;
 };
 
 /// Refines the boundary of part `part` within `r` (see `refine_part_boundary`); `w` is a
@@ -328,7 +332,14 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
   report.band_faces = faces.size();
   if(faces.size() < 2) return report;
   for(std::size_t i = 0; i < faces.size(); ++i) w.node[faces[i]] = static_cast<long>(i);
-  if(turning) turning->turning = strongest_concave_turning(d, label, part, faces, turning->window, w);
+  if(turning) {
+    turning->turning = strongest_concave_turning(d, label, part, faces, turning->window, w);
+    if(turning->turning >= turning->enough) {
+      turning->cut_skipped = true;
+      for(std::size_t f : faces) w.node[f] = -1;
+      return report;
+    }
+  }
 
   build_flow_network(d, label, part, *r.region, distance, p, w);
   const std::size_t source = faces.size();
@@ -374,11 +385,13 @@ inline Refinement_report refine_part_boundary(const Dual_graph& d, std::vector<i
 /// costs in proportion to the branch, not the mesh; `label` is left as it was. With
 /// `turning_degrees`, also the band's strongest turning across the unrefined cut within a strip
 /// of `turning_window` times the square root of the branch's area (`strongest_concave_turning`),
-/// per unit length of that cut, in degrees.
+/// per unit length of that cut, in degrees; a turning of at least `enough_degrees` is not
+/// refined, and the share is then -1.
 inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
                                     const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
                                     const Refinement_parameters& p, double crease_degrees, Refinement_workspace& w,
-                                    double* turning_degrees = nullptr, double turning_window = 0)
+                                    double* turning_degrees = nullptr, double turning_window = 0,
+                                    double enough_degrees = std::numeric_limits<double>::infinity())
 {
   Refinement_region r;
   r.region = &remaining;
@@ -400,15 +413,16 @@ inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label
   r.boundary.erase(std::unique(r.boundary.begin(), r.boundary.end()), r.boundary.end());
   std::vector<std::size_t> band;
   Band_turning turning;
+  constexpr double radians = 3.14159265358979323846 / 180;
   turning.window = turning_window * std::sqrt(r.part_area) / d.length_unit;
+  if(cut_length > 0) turning.enough = enough_degrees * radians * cut_length;
   refine_in_region(d, label, tentative, r, p, w, &band, turning_degrees ? &turning : nullptr);
-  if(turning_degrees)
-    *turning_degrees = cut_length > 0 ? turning.turning / cut_length * (180 / 3.14159265358979323846) : 0.0;
+  if(turning_degrees) *turning_degrees = cut_length > 0 ? turning.turning / cut_length / radians : 0.0;
 
   // The refined part lies within the branch and the band.
   std::vector<std::size_t> touched;
   std::set_union(branch.begin(), branch.end(), band.begin(), band.end(), std::back_inserter(touched));
-  const double share = concave_boundary_share(d, label, tentative, touched, crease_degrees);
+  const double share = turning.cut_skipped ? -1.0 : concave_boundary_share(d, label, tentative, touched, crease_degrees);
   for(std::size_t f : touched) label[f] = 0;
   return share;
 }

@@ -94,8 +94,9 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
 /// mean of the vertex's neighbours along its polygons' edges), each step along the vertex's
 /// normal only: a low-pass filter that removes noise along the normals and keeps a flat face
 /// flat however irregular its triangles (free steps drift along the surface and fold CAD faces
-/// into false creases). The creases judged by the crease test are this surface's.
-inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations)
+/// into false creases). The creases judged by the crease test are this surface's. Each step's
+/// vertices are moved on up to `threads` threads, the same points for any count.
+inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations, unsigned threads = 1)
 {
   std::vector<std::array<double, 3>> p = g.points;
   if(iterations <= 0) return p;
@@ -129,17 +130,19 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
   std::vector<std::array<double, 3>> next(m);
   for(int step = 0; step < 2 * iterations; ++step) {
     const double factor = step % 2 == 0 ? 0.5 : -0.53;
-    for(std::size_t v = 0; v < m; ++v) {
-      next[v] = p[v];
-      if(first[v] == first[v + 1]) continue;
-      std::array<double, 3> mean = {{0, 0, 0}};
-      for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-        for(int a = 0; a < 3; ++a) mean[a] += p[neighbour[k]][a];
-      const double count = static_cast<double>(first[v + 1] - first[v]);
-      double along = 0;
-      for(int a = 0; a < 3; ++a) along += (mean[a] / count - p[v][a]) * normal[v][a];
-      for(int a = 0; a < 3; ++a) next[v][a] += factor * along * normal[v][a];
-    }
+    for_each_range(m, threads, 50000, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for(std::size_t v = begin; v < end; ++v) {
+        next[v] = p[v];
+        if(first[v] == first[v + 1]) continue;
+        std::array<double, 3> mean = {{0, 0, 0}};
+        for(std::size_t k = first[v]; k < first[v + 1]; ++k)
+          for(int a = 0; a < 3; ++a) mean[a] += p[neighbour[k]][a];
+        const double count = static_cast<double>(first[v + 1] - first[v]);
+        double along = 0;
+        for(int a = 0; a < 3; ++a) along += (mean[a] / count - p[v][a]) * normal[v][a];
+        for(int a = 0; a < 3; ++a) next[v][a] += factor * along * normal[v][a];
+      }
+    });
     p.swap(next);
   }
   return p;
@@ -259,7 +262,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   Face_frames own = face_frames(geometry, geometry.points, nullptr, threads);
   orient_normals_outwards(geometry, own.normal);
   // The same faces on the denoised surface, each normal turned as the face's own.
-  const std::vector<std::array<double, 3>> denoised_vertices = denoised_points(geometry, defaults::crease_denoising_steps);
+  const std::vector<std::array<double, 3>> denoised_vertices = denoised_points(geometry, defaults::crease_denoising_steps, threads);
   const Face_frames denoised = face_frames(geometry, denoised_vertices, &own.normal, threads);
   d.centroid = std::move(own.centroid);
   d.normal = std::move(own.normal);

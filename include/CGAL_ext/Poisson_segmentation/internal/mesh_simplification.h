@@ -210,18 +210,35 @@ inline std::vector<std::size_t> collapse_short_edges(Simplified_surface& m, std:
 }
 
 /// The copy's face nearest (centroid to centroid) to each face of `g`, among the faces around
-/// the vertices its corners were merged into; a face that survived is its own. The distance to
-/// the triangle chose better only where the copy's faces are needles, and the refinement on the
-/// mesh moves the boundaries by more than that (it cost a fifth of the simplification).
+/// the vertices its corners were merged into (the lowest index among equals); a face that
+/// survived is its own. The distance to the triangle chose better only where the copy's faces
+/// are needles, and the refinement on the mesh moves the boundaries by more than that.
 inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface& m, const Mesh_geometry& g,
                                                         const std::vector<std::size_t>& merged_into, unsigned threads)
 {
   using Face = Simplified_surface::Face_index;
   using Vertex = Simplified_surface::Vertex_index;
   const std::size_t n = g.faces.size();
+  // Each surviving face's centroid and each vertex's faces, once: most of the mesh's faces are
+  // gone and look up the same few around them.
+  const std::size_t slots = m.number_of_faces() + m.number_of_removed_faces();
+  std::vector<Simplification_kernel::Point_3> centroid(slots);
+  for(Face h : m.faces()) {
+    const auto e = m.halfedge(h);
+    centroid[h] = CGAL::centroid(m.point(m.source(e)), m.point(m.target(e)), m.point(m.target(m.next(e))));
+  }
+  const std::size_t vertex_slots = m.number_of_vertices() + m.number_of_removed_vertices();
+  std::vector<std::size_t> first(vertex_slots + 1, 0);
+  std::vector<Face> incident;
+  for(std::size_t v = 0; v < vertex_slots; ++v) {
+    const Vertex r(static_cast<Simplified_surface::size_type>(v));
+    if(!m.is_removed(r) && m.halfedge(r) != Simplified_surface::null_halfedge())
+      for(Face h : CGAL::faces_around_target(m.halfedge(r), m))
+        if(h != Simplified_surface::null_face()) incident.push_back(h);
+    first[v + 1] = incident.size();
+  }
   std::vector<std::size_t> nearest(n, 0);
   for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
-    std::vector<Face> around;
     for(std::size_t f = begin; f < end; ++f) {
       const auto& corners = g.faces[f];
       // The copy was made face for face from `g`: face f of the mesh is face f of the copy.
@@ -232,24 +249,17 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
       std::array<double, 3> c = {{0, 0, 0}};
       for(std::size_t v : corners)
         for(int a = 0; a < 3; ++a) c[a] += g.points[v][a] / corners.size();
-      const Simplification_kernel::Point_3 centroid(c[0], c[1], c[2]);
-      around.clear();
-      for(std::size_t v : corners) {
-        const Vertex r(static_cast<Simplified_surface::size_type>(merged_into[v]));
-        if(m.halfedge(r) == Simplified_surface::null_halfedge()) continue;
-        for(Face h : CGAL::faces_around_target(m.halfedge(r), m))
-          if(h != Simplified_surface::null_face()) around.push_back(h);
-      }
-      std::sort(around.begin(), around.end());
-      around.erase(std::unique(around.begin(), around.end()), around.end());
+      const Simplification_kernel::Point_3 p(c[0], c[1], c[2]);
       double best = std::numeric_limits<double>::infinity();
-      for(Face h : around) {
-        const auto e = m.halfedge(h);
-        const double d = CGAL::squared_distance(
-            centroid, CGAL::centroid(m.point(m.source(e)), m.point(m.target(e)), m.point(m.target(m.next(e)))));
-        if(d < best) {
-          best = d;
-          nearest[f] = static_cast<std::size_t>(h);
+      for(std::size_t v : corners) {
+        const std::size_t r = merged_into[v];
+        for(std::size_t k = first[r]; k < first[r + 1]; ++k) {
+          const std::size_t h = static_cast<std::size_t>(incident[k]);
+          const double d = CGAL::squared_distance(p, centroid[h]);
+          if(d < best || (d == best && h < nearest[f])) {
+            best = d;
+            nearest[f] = h;
+          }
         }
       }
     }

@@ -270,18 +270,18 @@ inline Candidate_branch grow_branch(const Dual_graph& d, const Geodesic_search& 
 /// The crease test (not in the paper's strategy): by the minima rule people cut at concave
 /// creases, so a cut that the refinement cannot move onto one (through a smooth wall, along a
 /// box's convex edges) and across which the surface does not turn inwards makes no part.
-/// Records the refined cut's concave share and the turning in `step`; returns why the branch is
-/// refused, null if it passes.
+/// Records the turning and, when the turning does not keep the cut, the refined cut's concave
+/// share in `step`; returns why the branch is refused, null if it passes.
 inline const char* crease_refusal(const Dual_graph& d, std::vector<int>& label, const std::vector<std::size_t>& branch,
                                   const std::vector<char>& remaining, std::size_t remaining_faces, int tentative,
                                   const Decomposition_parameters& p, Refinement_workspace& w, Decomposition_step& step)
 {
+  // A cut the turning keeps needs no maximum flow for its share.
   step.concave_share = refined_concave_share(d, label, branch, remaining, remaining_faces, tentative, p.refinement,
                                              defaults::concave_crease_degrees, w, &step.concave_turning,
-                                             defaults::concave_turning_window);
-  return step.concave_share < p.min_concave_share && step.concave_turning < defaults::concave_turning_degrees
-             ? "the cut lies on no concave crease"
-             : nullptr;
+                                             defaults::concave_turning_window, defaults::concave_turning_degrees);
+  const bool kept_by_turning = step.concave_share < 0 || step.concave_turning >= defaults::concave_turning_degrees;
+  return !kept_by_turning && step.concave_share < p.min_concave_share ? "the cut lies on no concave crease" : nullptr;
 }
 
 /// The coarse decomposition of the faces with `in_component[f]` (one connected component):
