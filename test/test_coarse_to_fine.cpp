@@ -88,6 +88,20 @@ TEST(CoarseToFine, GivesTheLimbsAndTheLabelsOfTheMeshItself)
   std::vector<std::size_t> faces(parts, 0);
   for(std::size_t l : labels) ++faces[l];
   for(std::size_t l = 0; l < parts; ++l) EXPECT_EQ(tree[l].faces, faces[l]) << l;
+  // The copy's signature statistics stand for the mesh's; a signature map asked for is the
+  // mesh's own, and changes no label.
+  EXPECT_GT(stats.signature.max_signature, 0.0);
+  EXPECT_NEAR(stats.signature.max_signature, full_stats.signature.max_signature,
+              0.1 * full_stats.signature.max_signature);
+  Mesh with_map = m;
+  auto signature = with_map.add_property_map<Mesh::Face_index, double>("f:signature", 0.0).first;
+  CGAL_ext::Poisson_segmentation_statistics map_stats;
+  EXPECT_EQ(segment(with_map, X::coarse_faces(coarse) | P::signature_map(signature) | P::segmentation_statistics(&map_stats)),
+            labels);
+  double largest = 0;
+  for(auto f : with_map.faces()) largest = (std::max)(largest, signature[f]);
+  EXPECT_EQ(map_stats.signature.max_signature, largest);
+  EXPECT_NEAR(largest, full_stats.signature.max_signature, 1e-12 * largest);
   // The default copy is used only above twice its size.
   CGAL_ext::Poisson_segmentation_statistics default_stats;
   segment(m, P::segmentation_statistics(&default_stats) | P::consensus_grids(1));

@@ -35,7 +35,10 @@ Mesh_result segment_mesh(const Options& o)
   CGAL_ext::Poisson_segmentation_statistics& stats = result.statistics;
   std::vector<double> triangle_signature(in.mesh.number_of_faces(), 0.0);
   std::vector<std::size_t> triangle_label(in.mesh.number_of_faces(), 0);
-  const bool with_signature = o.signature_only || !o.signature_file.empty() || o.method != "sdf";
+  // The mesh's own signature only where an output holds it: a large mesh is decomposed on a
+  // simplified copy, and the mesh's own would cost a voxelization of all its faces.
+  const bool with_signature =
+      o.signature_only || !o.signature_file.empty() || (!o.ply_file.empty() && o.method != "sdf");
   // A flat shape encloses nothing: the grid could still put voxel centres on its plane.
   const std::string flat = tools::flat_shape(in);
   if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
@@ -52,6 +55,11 @@ Mesh_result segment_mesh(const Options& o)
       for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
     }
     for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
+  } else if(o.method != "sdf") {
+    auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
+    result.parts = CGAL_ext::poisson_segmentation(
+        in.mesh, label_map, np | P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats));
+    for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
   }
   if(o.method == "sdf" && !o.signature_only) {
     tools::Sdf_segmentation sdf = tools::sdf_segmentation(in.mesh);
@@ -63,7 +71,9 @@ Mesh_result segment_mesh(const Options& o)
 
   const std::vector<double> signature = tools::per_input_face_mean(in, triangle_signature);
   const std::vector<std::size_t> label = tools::per_input_face_label(in, triangle_label);
-  result.max_signature = signature.empty() ? 0.0 : *std::max_element(signature.begin(), signature.end());
+  result.max_signature = !with_signature  ? stats.signature.max_signature
+                         : signature.empty() ? 0.0
+                                             : *std::max_element(signature.begin(), signature.end());
 
   const tools::Stopwatch write_clock;
   tools::Output_files files;

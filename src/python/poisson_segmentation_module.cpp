@@ -100,6 +100,7 @@ py::dict signature_statistics(const CGAL_ext::Poisson_signature_statistics& s)
   d["solver_iterations"] = s.solver_iterations;
   d["solver_relative_residual"] = s.solver_relative_residual;
   d["max_potential"] = s.max_potential;
+  d["max_signature"] = s.max_signature;
   d["holes_closed"] = s.holes_closed;
   d["border_edges"] = s.border_edges;
   d["zero_signature_faces"] = s.zero_signature_faces;

@@ -21,6 +21,7 @@ struct Poisson_signature_statistics
   int solver_iterations = 0;           ///< iterations of the iterative solvers (0 for Cholesky)
   double solver_relative_residual = 0; ///< ||b - A u|| / ||b|| reached
   double max_potential = 0;            ///< maximum of U in grid units (h = 1)
+  double max_signature = 0;            ///< the largest face signature, in mesh units
   double seconds_voxelize = 0;         ///< wall-clock time of the voxelization
   double seconds_solve = 0;            ///< wall-clock time of the Poisson solve
   double seconds_signature = 0;        ///< wall-clock time of the face signature

@@ -133,8 +133,10 @@ Poisson_signature_result signature_on_grid(const TriangleMesh& tm, const NamedPa
   r.face_signature = face_signature(*r.geometry, vertex_values);
   const double h2 = r.grid.voxel_size() * r.grid.voxel_size();
   for(double& w : r.face_signature) w *= h2;
-  for(std::size_t f = 0; f < r.face_signature.size(); ++f)
+  for(std::size_t f = 0; f < r.face_signature.size(); ++f) {
     if(r.face_signature[f] == 0 && r.geometry->faces[f].size() >= 3) ++r.statistics.zero_signature_faces;
+    r.statistics.max_signature = (std::max)(r.statistics.max_signature, r.face_signature[f] * r.to_mesh_units());
+  }
   report("signature: ", r.face_signature.size(), " faces, ", r.statistics.zero_signature_faces,
          " thinner than a voxel (signature 0), ", seconds_since(start), " s");
   r.statistics.seconds_signature = seconds_since(start);
