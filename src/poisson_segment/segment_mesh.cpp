@@ -42,24 +42,23 @@ Mesh_result segment_mesh(const Options& o)
   // A flat shape encloses nothing: the grid could still put voxel centres on its plane.
   const std::string flat = tools::flat_shape(in);
   if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
-  if(with_signature) {
-    auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
-    if(o.signature_only || o.method == "sdf") {
-      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, np | P::statistics(&stats.signature));
-    } else {
-      auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
-      result.parts = CGAL_ext::poisson_segmentation(in.mesh, label_map,
-                                                    np | P::segmentation_hierarchy(&result.hierarchy) |
-                                                        P::segmentation_statistics(&stats) |
-                                                        P::signature_map(signature_map));
-      for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
-    }
-    for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
-  } else if(o.method != "sdf") {
+  const bool poisson_labels = o.method != "sdf" && !o.signature_only;
+  auto segment = [&](const auto& parameters) {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
     result.parts = CGAL_ext::poisson_segmentation(
-        in.mesh, label_map, np | P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats));
+        in.mesh, label_map,
+        parameters | P::segmentation_hierarchy(&result.hierarchy) | P::segmentation_statistics(&stats));
     for(Face f : in.mesh.faces()) triangle_label[f.idx()] = label_map[f];
+  };
+  if(with_signature) {
+    auto signature_map = in.mesh.add_property_map<Face, double>("f:poisson_signature", 0.0).first;
+    if(poisson_labels)
+      segment(np | P::signature_map(signature_map));
+    else
+      CGAL_ext::poisson_shape_signature(in.mesh, signature_map, np | P::statistics(&stats.signature));
+    for(Face f : in.mesh.faces()) triangle_signature[f.idx()] = signature_map[f];
+  } else if(poisson_labels) {
+    segment(np);
   }
   if(o.method == "sdf" && !o.signature_only) {
     tools::Sdf_segmentation sdf = tools::sdf_segmentation(in.mesh);

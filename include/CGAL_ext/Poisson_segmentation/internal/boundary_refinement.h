@@ -413,11 +413,11 @@ inline double refined_concave_share(const Dual_graph& d, std::vector<int>& label
   r.boundary.erase(std::unique(r.boundary.begin(), r.boundary.end()), r.boundary.end());
   std::vector<std::size_t> band;
   Band_turning turning;
-  constexpr double radians = 3.14159265358979323846 / 180;
+  constexpr double radians_per_degree = 3.14159265358979323846 / 180;
   turning.window = turning_window * std::sqrt(r.part_area) / d.length_unit;
-  if(cut_length > 0) turning.enough = enough_degrees * radians * cut_length;
+  if(cut_length > 0) turning.enough = enough_degrees * radians_per_degree * cut_length;
   refine_in_region(d, label, tentative, r, p, w, &band, turning_degrees ? &turning : nullptr);
-  if(turning_degrees) *turning_degrees = cut_length > 0 ? turning.turning / cut_length / radians : 0.0;
+  if(turning_degrees) *turning_degrees = cut_length > 0 ? turning.turning / cut_length / radians_per_degree : 0.0;
 
   // The refined part lies within the branch and the band.
   std::vector<std::size_t> touched;

@@ -219,22 +219,26 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
   using Face = Simplified_surface::Face_index;
   using Vertex = Simplified_surface::Vertex_index;
   const std::size_t n = g.faces.size();
-  // Each surviving face's centroid and each vertex's faces, once: most of the mesh's faces are
-  // gone and look up the same few around them.
-  const std::size_t slots = m.number_of_faces() + m.number_of_removed_faces();
-  std::vector<Simplification_kernel::Point_3> centroid(slots);
-  for(Face h : m.faces()) {
-    const auto e = m.halfedge(h);
-    centroid[h] = CGAL::centroid(m.point(m.source(e)), m.point(m.target(e)), m.point(m.target(m.next(e))));
-  }
+  // Each vertex's faces with their centroids, once: most of the mesh's faces are gone and look
+  // up the same few around them.
+  struct Incident_face
+  {
+    std::size_t face;
+    Simplification_kernel::Point_3 centroid;
+  };
   const std::size_t vertex_slots = m.number_of_vertices() + m.number_of_removed_vertices();
   std::vector<std::size_t> first(vertex_slots + 1, 0);
-  std::vector<Face> incident;
+  std::vector<Incident_face> incident;
+  incident.reserve(3 * m.number_of_faces());
   for(std::size_t v = 0; v < vertex_slots; ++v) {
     const Vertex r(static_cast<Simplified_surface::size_type>(v));
     if(!m.is_removed(r) && m.halfedge(r) != Simplified_surface::null_halfedge())
-      for(Face h : CGAL::faces_around_target(m.halfedge(r), m))
-        if(h != Simplified_surface::null_face()) incident.push_back(h);
+      for(Face h : CGAL::faces_around_target(m.halfedge(r), m)) {
+        if(h == Simplified_surface::null_face()) continue;
+        const auto e = m.halfedge(h);
+        incident.push_back({static_cast<std::size_t>(h), CGAL::centroid(m.point(m.source(e)), m.point(m.target(e)),
+                                                                         m.point(m.target(m.next(e))))});
+      }
     first[v + 1] = incident.size();
   }
   std::vector<std::size_t> nearest(n, 0);
@@ -254,8 +258,8 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
       for(std::size_t v : corners) {
         const std::size_t r = merged_into[v];
         for(std::size_t k = first[r]; k < first[r + 1]; ++k) {
-          const std::size_t h = static_cast<std::size_t>(incident[k]);
-          const double d = CGAL::squared_distance(p, centroid[h]);
+          const std::size_t h = incident[k].face;
+          const double d = CGAL::squared_distance(p, incident[k].centroid);
           if(d < best || (d == best && h < nearest[f])) {
             best = d;
             nearest[f] = h;
