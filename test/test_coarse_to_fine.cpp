@@ -162,3 +162,71 @@ TEST(CoarseToFine, ACopyTooSmallIsRefused)
     EXPECT_EQ(e.parameter(), "coarse_faces");
   }
 }
+
+// The boundaries carried to the mesh are refined on the dual graph of the faces near them
+// alone: the labels are those of the whole mesh's dual graph, and a band graph too narrow for
+// the refinement's searches says so instead of giving other labels.
+TEST(CoarseToFine, TheBandGraphRefinesAsTheWholeDualGraph)
+{
+  namespace I = CGAL_ext::internal;
+  const auto& soup = fine_shape();
+  const Mesh m = to_mesh(soup);
+  const auto np = CGAL::parameters::default_values();
+  const auto geometry = I::read_mesh_geometry(m, np);
+  const I::Segmentation_settings settings = I::read_segmentation_settings(np);
+  const std::size_t n = m.number_of_faces();
+  // The limbs (level 1) and a part of limb 1 beyond the middle of its faces along x (level 2),
+  // a cut on no crease, which the refinement moves.
+  std::vector<int> carried(soup.labels.begin(), soup.labels.end());
+  const int limbs = *std::max_element(carried.begin(), carried.end()) + 1;
+  std::vector<double> x;
+  for(std::size_t f = 0; f < n; ++f)
+    if(carried[f] == 1) x.push_back(geometry.points[geometry.faces[f][0]][0]);
+  std::nth_element(x.begin(), x.begin() + x.size() / 2, x.end());
+  const double middle = x[x.size() / 2];
+  const bool outwards = geometry.points[geometry.faces[0][0]][0] < middle;
+  for(std::size_t f = 0; f < n; ++f)
+    if(carried[f] == 1 && (geometry.points[geometry.faces[f][0]][0] > middle) == outwards) carried[f] = limbs;
+  std::vector<CGAL_ext::Segmented_part> parts(static_cast<std::size_t>(limbs) + 1);
+  for(std::size_t l = 0; l < parts.size(); ++l) parts[l].label = l;
+  parts.back().parent = 1;
+  parts.back().level = 2;
+  const std::vector<std::size_t> main_parts = {0};
+  const auto dual = I::build_dual_graph(m, geometry, np, settings.dual_graph);
+  const double band = 0.05 * std::sqrt(I::dot3(I::sub(geometry.hi, geometry.lo), I::sub(geometry.hi, geometry.lo)));
+  std::vector<double> area(n);
+  for(std::size_t f = 0; f < n; ++f) area[f] = dual.area[f];
+
+  I::Band_graph whole;
+  whole.dual = dual;
+  for(std::size_t f = 0; f < n; ++f) {
+    whole.face_of_node.push_back(f);
+    whole.node_of_face.push_back(f);
+  }
+  whole.next_to_outside.assign(n, 0);
+  std::vector<int> expected = carried;
+  CGAL_ext::Poisson_segmentation_statistics stats;
+  ASSERT_TRUE(I::refine_transferred_boundaries(whole, area, expected, parts, main_parts, band, settings.refinement, stats));
+  std::size_t moved = 0;
+  for(const auto& r : stats.refinements) moved += r.moved_to_part + r.moved_to_main;
+  EXPECT_GT(moved, 100u);
+  EXPECT_EQ(stats.refinements.size(), parts.size() - 1);
+
+  const I::Face_adjacency adjacency = I::face_adjacency(m, np, 1);
+  bool refused = false;
+  for(double radius = band / 4;; radius *= 2) {
+    const I::Band_graph b = I::band_graph(m, geometry, np, settings.dual_graph, adjacency, carried, radius);
+    if(radius == band / 4) EXPECT_LT(b.face_of_node.size(), n / 2);
+    std::vector<int> label = carried;
+    CGAL_ext::Poisson_segmentation_statistics band_stats;
+    if(!I::refine_transferred_boundaries(b, area, label, parts, main_parts, band, settings.refinement, band_stats)) {
+      EXPECT_FALSE(b.closed);
+      refused = true;
+      continue;
+    }
+    EXPECT_EQ(label, expected) << "radius " << radius / band << " bands";
+    EXPECT_GE(radius, 2 * band); // the searches reach twice the band
+    break;
+  }
+  EXPECT_TRUE(refused);
+}

@@ -64,9 +64,10 @@ struct Dual_graph
   }
 };
 
-// Flips the normals of every shell (vertex-connected, holes closed) that encloses a negative
-// volume, so that concave and convex creases do not depend on the faces' orientation.
-inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::array<double, 3>>& normal)
+// Per face, whether its shell (vertex-connected, holes closed) encloses a negative volume: its
+// normals are then flipped, so that concave and convex creases do not depend on the faces'
+// orientation.
+inline std::vector<char> faces_of_inward_shells(const Mesh_geometry& g)
 {
   std::vector<std::size_t> parent(g.points.size());
   for(std::size_t v = 0; v < parent.size(); ++v) parent[v] = v;
@@ -85,9 +86,10 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
   std::vector<double> volume(g.points.size(), 0.0);
   for(const auto& t : triangles)
     volume[root(t[0])] += dot3(sub(g.points[t[0]], o), cross(sub(g.points[t[1]], o), sub(g.points[t[2]], o)));
+  std::vector<char> inward(g.faces.size(), 0);
   for(std::size_t f = 0; f < g.faces.size(); ++f)
-    if(!g.faces[f].empty() && volume[root(g.faces[f][0])] < 0)
-      for(double& c : normal[f]) c = -c;
+    inward[f] = !g.faces[f].empty() && volume[root(g.faces[f][0])] < 0;
+  return inward;
 }
 
 /// The points after `iterations` pairs of Taubin's steps (lambda 0.5, mu -0.53, each towards the
@@ -95,22 +97,29 @@ inline void orient_normals_outwards(const Mesh_geometry& g, std::vector<std::arr
 /// normal only: a low-pass filter that removes noise along the normals and keeps a flat face
 /// flat however irregular its triangles (free steps drift along the surface and fold CAD faces
 /// into false creases). The creases judged by the crease test are this surface's. Each step's
-/// vertices are moved on up to `threads` threads, the same points for any count.
-inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations, unsigned threads = 1)
+/// vertices are moved on up to `threads` threads, the same points for any count. With `faces`
+/// (indices, ascending), the surface of those faces alone: a vertex all of whose faces are
+/// among them, and whose neighbours' are too, and so on `2 iterations` rings out, moves as it
+/// does on the whole mesh; vertices of no such face stay put.
+inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations, unsigned threads = 1,
+                                                          const std::vector<std::size_t>* faces = nullptr)
 {
   std::vector<std::array<double, 3>> p = g.points;
   if(iterations <= 0) return p;
   const std::size_t m = p.size();
+  const std::size_t face_count = faces ? faces->size() : g.faces.size();
+  const auto face_ids = [&](std::size_t i) -> const std::vector<std::size_t>& { return g.faces[faces ? (*faces)[i] : i]; };
   // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
   std::vector<std::size_t> first(m + 1, 0), neighbour;
-  for(const auto& ids : g.faces)
-    if(ids.size() >= 3)
-      for(std::size_t v : ids) first[v + 1] += 2;
+  for(std::size_t i = 0; i < face_count; ++i)
+    if(face_ids(i).size() >= 3)
+      for(std::size_t v : face_ids(i)) first[v + 1] += 2;
   for(std::size_t v = 0; v < m; ++v) first[v + 1] += first[v];
   neighbour.resize(first[m]);
   std::vector<std::size_t> fill(first.begin(), first.end() - 1);
   std::vector<std::array<double, 3>> normal(m, {{0, 0, 0}});
-  for(const auto& ids : g.faces) {
+  for(std::size_t i = 0; i < face_count; ++i) {
+    const auto& ids = face_ids(i);
     if(ids.size() < 3) continue;
     for(std::size_t i = 0; i < ids.size(); ++i) {
       neighbour[fill[ids[i]]++] = ids[(i + 1) % ids.size()];
@@ -162,9 +171,22 @@ inline double path_length_unit(const Mesh_geometry& g)
   return diagonal > 0 && std::isfinite(diagonal) ? std::ldexp(diagonal, -26) : 1.0;
 }
 
-/// The centroid, unit normal and area of each face of `geometry`, on `points` (the mesh's own or
-/// the denoised ones). With `orient_like`, each normal is turned the way of the face's normal
-/// there on the mesh's own points.
+/// Twice the area vector of the polygon `ids` of `points`, summed over its fan from the first
+/// vertex: the face's normal, and its area (half the length).
+inline std::array<double, 3> fan_normal(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3>>& points)
+{
+  std::array<double, 3> n = {{0, 0, 0}};
+  const auto& p0 = points[ids[0]];
+  for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+    const auto t = cross(sub(points[ids[i]], p0), sub(points[ids[i + 1]], p0));
+    for(int a = 0; a < 3; ++a) n[a] += t[a];
+  }
+  return n;
+}
+
+/// The centroid, unit normal and area of each face of `geometry` (of `subset`, by index, when
+/// given), on `points` (the mesh's own or the denoised ones). With `orient_like`, each normal is
+/// turned the way of the face's normal there on the mesh's own points.
 struct Face_frames
 {
   std::vector<std::array<double, 3>> centroid, normal;
@@ -172,34 +194,25 @@ struct Face_frames
 };
 
 inline Face_frames face_frames(const Mesh_geometry& geometry, const std::vector<std::array<double, 3>>& points,
-                               const std::vector<std::array<double, 3>>* orient_like, unsigned threads)
+                               const std::vector<std::array<double, 3>>* orient_like, unsigned threads,
+                               const std::vector<std::size_t>* subset = nullptr)
 {
-  const std::size_t n = geometry.faces.size();
+  const std::size_t n = subset ? subset->size() : geometry.faces.size();
   Face_frames frames;
   frames.centroid.assign(n, {{0, 0, 0}});
   frames.normal.assign(n, {{0, 0, 0}});
   frames.area.assign(n, 0.0);
   for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
     for(std::size_t f = begin; f < end; ++f) {
-      const auto& ids = geometry.faces[f];
+      const auto& ids = geometry.faces[subset ? (*subset)[f] : f];
       if(ids.size() < 3) continue;
-      std::array<double, 3> c = {{0, 0, 0}}, nrm = {{0, 0, 0}}, own = {{0, 0, 0}};
+      std::array<double, 3> c = {{0, 0, 0}}, nrm = fan_normal(ids, points);
       for(std::size_t v : ids)
         for(int a = 0; a < 3; ++a) c[a] += points[v][a] / ids.size();
-      const auto& p0 = points[ids[0]];
-      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-        const auto t = cross(sub(points[ids[i]], p0), sub(points[ids[i + 1]], p0));
-        for(int a = 0; a < 3; ++a) nrm[a] += t[a];
-        if(orient_like) {
-          const auto o = cross(sub(geometry.points[ids[i]], geometry.points[ids[0]]),
-                               sub(geometry.points[ids[i + 1]], geometry.points[ids[0]]));
-          for(int a = 0; a < 3; ++a) own[a] += o[a];
-        }
-      }
       const double len = std::sqrt(dot3(nrm, nrm));
       frames.area[f] = len / 2;
       if(orient_like) {
-        const double sign = dot3(own, (*orient_like)[f]) < 0 ? -1.0 : 1.0;
+        const double sign = dot3(fan_normal(ids, geometry.points), (*orient_like)[f]) < 0 ? -1.0 : 1.0;
         if(len > 0)
           for(int a = 0; a < 3; ++a) nrm[a] *= sign / len;
       } else if(len > 0) {
@@ -240,55 +253,126 @@ inline Dual_edge dual_edge(const std::array<double, 3>& a, const std::array<doub
   return e;
 }
 
+/// The faces (indices, ascending) of every vertex within `rings` rings (through faces) of a
+/// vertex of the faces `subset`.
+template <typename TriangleMesh, typename NamedParameters>
+std::vector<std::size_t> faces_around(const TriangleMesh& tm, const NamedParameters& np, const Mesh_geometry& geometry,
+                                      const std::vector<std::size_t>& subset, int rings)
+{
+  const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
+  const auto fim = CGAL::get_initialized_face_index_map(tm, np);
+  std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> vertex(geometry.points.size());
+  for(auto v : vertices(tm)) vertex[static_cast<std::size_t>(get(vim, v))] = v;
+  std::vector<char> face_in(geometry.faces.size(), 0), vertex_in(geometry.points.size(), 0);
+  std::vector<std::size_t> frontier, next;
+  for(std::size_t f : subset)
+    for(std::size_t v : geometry.faces[f])
+      if(!vertex_in[v]) {
+        vertex_in[v] = 1;
+        frontier.push_back(v);
+      }
+  // Ring by ring; the last ring's faces are the result's too.
+  for(int ring = 0; ring <= rings; ++ring) {
+    next.clear();
+    for(std::size_t v : frontier)
+      for(auto f : CGAL::faces_around_target(halfedge(vertex[v], tm), tm)) {
+        if(f == boost::graph_traits<TriangleMesh>::null_face()) continue;
+        const std::size_t fi = static_cast<std::size_t>(get(fim, f));
+        if(face_in[fi]) continue;
+        face_in[fi] = 1;
+        if(ring < rings)
+          for(std::size_t w : geometry.faces[fi])
+            if(!vertex_in[w]) {
+              vertex_in[w] = 1;
+              next.push_back(w);
+            }
+      }
+    frontier.swap(next);
+  }
+  std::vector<std::size_t> result;
+  for(std::size_t f = 0; f < face_in.size(); ++f)
+    if(face_in[f]) result.push_back(f);
+  return result;
+}
+
 /// Builds the dual graph of `tm` from its geometry (read with the same named parameters, which
 /// give CGAL's index maps).
 /// Faces are nodes by face index; border edges and non-manifold pairings are skipped. Normals
 /// point out of the volume each shell encloses, whichever way its faces are oriented. The
 /// centroids, normals and areas are the mesh's own; with `denoised_geodesics` the lengths are
-/// the denoised surface's.
+/// the denoised surface's. With `subset` (face indices, ascending), the graph of those faces
+/// alone, node i being face `(*subset)[i]`: edges to other faces are left out, and every other
+/// value (lengths, folds, the order of each face's edges) is the whole graph's, so that a search
+/// that never settles a face next to the left-out ones runs as it would on the whole graph.
 template <typename TriangleMesh, typename NamedParameters>
 Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometry, const NamedParameters& np,
-                            const Dual_graph_settings& settings)
+                            const Dual_graph_settings& settings, const std::vector<std::size_t>* subset = nullptr)
 {
   const unsigned threads = settings.threads;
   const auto vim = CGAL::get_initialized_vertex_index_map(tm, np);
   const auto fim = CGAL::get_initialized_face_index_map(tm, np);
-  const std::size_t n = geometry.faces.size();
+  const std::size_t n = subset ? subset->size() : geometry.faces.size();
   check_memory(estimated_dual_graph_bytes(static_cast<double>(n), static_cast<double>(geometry.points.size())),
                settings.memory_limit,
                "the dual graph of " + std::to_string(n) + " faces", "raise memory_limit");
 
   Dual_graph d;
-  Face_frames own = face_frames(geometry, geometry.points, nullptr, threads);
-  orient_normals_outwards(geometry, own.normal);
-  // The same faces on the denoised surface, each normal turned as the face's own.
-  const std::vector<std::array<double, 3>> denoised_vertices = denoised_points(geometry, defaults::crease_denoising_steps, threads);
-  const Face_frames denoised = face_frames(geometry, denoised_vertices, &own.normal, threads);
+  Face_frames own = face_frames(geometry, geometry.points, nullptr, threads, subset);
+  {
+    const std::vector<char> inward = faces_of_inward_shells(geometry);
+    for(std::size_t i = 0; i < n; ++i)
+      if(inward[subset ? (*subset)[i] : i])
+        for(double& c : own.normal[i]) c = -c;
+  }
+  // The same faces on the denoised surface, each normal turned as the face's own. For a subset,
+  // the surface is denoised on the faces around it as far as the steps carry a vertex's
+  // neighbours' positions, which then move as on the whole mesh.
+  const int steps = defaults::crease_denoising_steps;
+  const std::vector<std::size_t> around = subset ? faces_around(tm, np, geometry, *subset, 2 * steps + 1)
+                                                 : std::vector<std::size_t>();
+  const std::vector<std::array<double, 3>> denoised_vertices =
+      denoised_points(geometry, steps, threads, subset ? &around : nullptr);
+  const Face_frames denoised = face_frames(geometry, denoised_vertices, &own.normal, threads, subset);
   d.centroid = std::move(own.centroid);
   d.normal = std::move(own.normal);
   d.area = std::move(own.area);
 
-  // The edges face by face, in the faces' order: each range of faces counts its edges, then
-  // writes them at its offset (no copy of the lists, which set the peak memory here).
+  // The nodes' faces, and with a subset each face's node (`none` outside it).
   using Face = typename boost::graph_traits<TriangleMesh>::face_descriptor;
-  const std::vector<Face> all_faces(faces(tm).begin(), faces(tm).end());
-  const std::size_t ranges = range_count(all_faces.size(), threads, 20000);
+  constexpr std::size_t none = std::numeric_limits<std::size_t>::max();
+  std::vector<Face> node_faces(faces(tm).begin(), faces(tm).end());
+  std::vector<std::size_t> node_of;
+  if(subset) {
+    std::vector<Face> by_index(node_faces.size());
+    for(Face f : node_faces) by_index[static_cast<std::size_t>(get(fim, f))] = f;
+    node_faces.resize(n);
+    node_of.assign(by_index.size(), none);
+    for(std::size_t i = 0; i < n; ++i) {
+      node_faces[i] = by_index[(*subset)[i]];
+      node_of[(*subset)[i]] = i;
+    }
+  }
+  // The edges node by node, in the nodes' order: each range of nodes counts its edges, then
+  // writes them at its offset (no copy of the lists, which set the peak memory here).
+  const std::size_t ranges = range_count(node_faces.size(), threads, 20000);
   std::vector<std::size_t> offset(ranges + 1, 0);
   std::vector<std::pair<std::size_t, std::size_t>> ends;
   std::vector<Dual_edge> props;
   auto for_each_edge = [&](std::size_t begin, std::size_t end, const auto& use) {
     for(std::size_t i = begin; i < end; ++i) {
-      const Face f = all_faces[i];
+      const Face f = node_faces[i];
       const std::size_t fi = static_cast<std::size_t>(get(fim, f));
       for(auto h : CGAL::halfedges_around_face(halfedge(f, tm), tm)) {
         const auto g = face(opposite(h, tm), tm);
         if(g == boost::graph_traits<TriangleMesh>::null_face()) continue;
         const std::size_t gi = static_cast<std::size_t>(get(fim, g));
-        if(gi != fi) use(h, fi, gi);
+        if(gi == fi) continue;
+        if(!subset) use(h, fi, gi);
+        else if(node_of[gi] != none) use(h, i, node_of[gi]);
       }
     }
   };
-  for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
+  for_each_range(node_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     for_each_edge(begin, end, [&](auto, std::size_t, std::size_t) { ++offset[r + 1]; });
   });
   for(std::size_t r = 0; r < ranges; ++r) offset[r + 1] += offset[r];
@@ -297,7 +381,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   const double length_unit = path_length_unit(geometry);
   d.length_unit = length_unit;
   const bool denoised_lengths = settings.denoised_geodesics;
-  for_each_range(all_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
+  for_each_range(node_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
       props[k] = dual_edge(geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))],
