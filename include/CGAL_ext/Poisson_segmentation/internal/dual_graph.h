@@ -75,17 +75,23 @@ inline std::vector<char> faces_of_inward_shells(const Mesh_geometry& g)
     while(parent[v] != v) v = parent[v] = parent[parent[v]];
     return v;
   };
-  const std::vector<std::array<std::size_t, 3>> triangles = g.closed_triangles();
-  for(const auto& t : triangles) {
-    parent[root(t[1])] = root(t[0]);
-    parent[root(t[2])] = root(t[0]);
-  }
+  // The triangles of `closed_triangles()`, in its order, without a copy of them.
+  const auto for_each_triangle = [&g](const auto& use) {
+    for(const auto& f : g.faces)
+      for(std::size_t i = 1; i + 1 < f.size(); ++i) use(f[0], f[i], f[i + 1]);
+    for(const auto& t : g.hole_patches) use(t[0], t[1], t[2]);
+  };
+  for_each_triangle([&](std::size_t a, std::size_t b, std::size_t c) {
+    parent[root(b)] = root(a);
+    parent[root(c)] = root(a);
+  });
   // Six times the signed volume, about the box's centre to keep the sums well conditioned.
   std::array<double, 3> o;
   for(int a = 0; a < 3; ++a) o[a] = 0.5 * (g.lo[a] + g.hi[a]);
   std::vector<double> volume(g.points.size(), 0.0);
-  for(const auto& t : triangles)
-    volume[root(t[0])] += dot3(sub(g.points[t[0]], o), cross(sub(g.points[t[1]], o), sub(g.points[t[2]], o)));
+  for_each_triangle([&](std::size_t a, std::size_t b, std::size_t c) {
+    volume[root(a)] += dot3(sub(g.points[a], o), cross(sub(g.points[b], o), sub(g.points[c], o)));
+  });
   std::vector<char> inward(g.faces.size(), 0);
   for(std::size_t f = 0; f < g.faces.size(); ++f)
     inward[f] = !g.faces[f].empty() && volume[root(g.faces[f][0])] < 0;
