@@ -382,21 +382,42 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
     for_each_edge(begin, end, [&](auto, std::size_t, std::size_t) { ++offset[r + 1]; });
   });
   for(std::size_t r = 0; r < ranges; ++r) offset[r + 1] += offset[r];
-  ends.resize(offset[ranges]);
-  props.resize(offset[ranges]);
   const double length_unit = path_length_unit(geometry);
   d.length_unit = length_unit;
   const bool denoised_lengths = settings.denoised_geodesics;
+  const auto edge_value = [&](auto h, std::size_t fi, std::size_t gi) {
+    return dual_edge(geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))],
+                     geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))], fi, gi, d, denoised,
+                     denoised_lengths, length_unit);
+  };
+  // Nodes in the order of their faces' indices (always with a subset; with CGAL's own index
+  // maps for the whole mesh): the edges are then sorted by source as they come, the graph takes
+  // them so, and each edge's value is written into it in the same order, without a list of the
+  // values beside the graph's own (a fifth of the peak memory on the dragon's band graph).
+  bool sorted = true;
+  if(!subset)
+    for(std::size_t i = 0; i < node_faces.size() && sorted; ++i) sorted = static_cast<std::size_t>(get(fim, node_faces[i])) == i;
+  ends.resize(offset[ranges]);
+  if(!sorted) props.resize(offset[ranges]);
   for_each_range(node_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
     for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
-      props[k] = dual_edge(geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))],
-                           geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))], fi, gi, d, denoised,
-                           denoised_lengths, length_unit);
+      if(!sorted) props[k] = edge_value(h, fi, gi);
       ends[k++] = {fi, gi};
     });
   });
-  d.graph = Dual_graph::Graph(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(), props.begin(), n);
+  if(!sorted) {
+    d.graph = Dual_graph::Graph(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(), props.begin(), n);
+    return d;
+  }
+  d.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), n);
+  std::vector<std::pair<std::size_t, std::size_t>>().swap(ends);
+  for_each_range(node_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
+    std::size_t k = offset[r];
+    for_each_edge(begin, end, [&](auto h, std::size_t fi, std::size_t gi) {
+      d.graph[Dual_graph::Graph::edge_descriptor(fi, k++)] = edge_value(h, fi, gi);
+    });
+  });
   return d;
 }
 
