@@ -400,12 +400,8 @@ bool coarse_to_fine_segmentation(const TriangleMesh& tm, const Segmentation_sett
     // searched from at the next); in the rare case that a search leaves it, a wider one is built
     // and the refinement made again, so the labels are those of the whole mesh's dual graph.
     const double band = 2 * copy.edge_length;
-    std::vector<double> area(label.size(), 0.0); // as `face_frames` has them
-    for(std::size_t f = 0; f < area.size(); ++f)
-      if(geometry.faces[f].size() >= 3) {
-        const std::array<double, 3> normal = fan_normal(geometry.faces[f], geometry.points);
-        area[f] = std::sqrt(dot3(normal, normal)) / 2;
-      }
+    std::vector<double> area(label.size());
+    for(std::size_t f = 0; f < area.size(); ++f) area[f] = face_area(geometry.faces[f], geometry.points);
     const std::vector<int> carried = label;
     for(double radius = 3 * band;; radius *= 2) {
       start = std::chrono::steady_clock::now();

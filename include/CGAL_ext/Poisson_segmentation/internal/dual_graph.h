@@ -117,15 +117,15 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
   const auto face_ids = [&](std::size_t i) -> const std::vector<std::size_t>& { return g.faces[faces ? (*faces)[i] : i]; };
   // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
   std::vector<std::size_t> first(m + 1, 0), neighbour;
-  for(std::size_t i = 0; i < face_count; ++i)
-    if(face_ids(i).size() >= 3)
-      for(std::size_t v : face_ids(i)) first[v + 1] += 2;
+  for(std::size_t face = 0; face < face_count; ++face)
+    if(face_ids(face).size() >= 3)
+      for(std::size_t v : face_ids(face)) first[v + 1] += 2;
   for(std::size_t v = 0; v < m; ++v) first[v + 1] += first[v];
   neighbour.resize(first[m]);
   std::vector<std::size_t> fill(first.begin(), first.end() - 1);
   std::vector<std::array<double, 3>> normal(m, {{0, 0, 0}});
-  for(std::size_t i = 0; i < face_count; ++i) {
-    const auto& ids = face_ids(i);
+  for(std::size_t face = 0; face < face_count; ++face) {
+    const auto& ids = face_ids(face);
     if(ids.size() < 3) continue;
     for(std::size_t i = 0; i < ids.size(); ++i) {
       neighbour[fill[ids[i]]++] = ids[(i + 1) % ids.size()];
@@ -188,6 +188,14 @@ inline std::array<double, 3> fan_normal(const std::vector<std::size_t>& ids, con
     for(int a = 0; a < 3; ++a) n[a] += t[a];
   }
   return n;
+}
+
+/// The area of the polygon `ids` of `points` as `face_frames` has it (0 under three vertices).
+inline double face_area(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3>>& points)
+{
+  if(ids.size() < 3) return 0;
+  const std::array<double, 3> n = fan_normal(ids, points);
+  return std::sqrt(dot3(n, n)) / 2;
 }
 
 /// The centroid, unit normal and area of each face of `geometry` (of `subset`, by index, when
