@@ -369,11 +369,11 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
   const std::size_t n = a.first.number_of_faces();
   std::size_t edges = 0;
   for(std::size_t f = 0; f < n; ++f)
-    a.first.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+    a.first.for_each_neighbour_and_length(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge&, double length) {
       const auto p = centroid(f), q = centroid(g);
       const double exact = std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p), CGAL_ext::internal::sub(q, p)));
-      EXPECT_EQ(e.length, std::round(e.length)); // whole units
-      EXPECT_LE(std::abs(e.length * unit - exact), 0.5 * unit);
+      EXPECT_EQ(length, std::round(length)); // whole units
+      EXPECT_LE(std::abs(length * unit - exact), 0.5 * unit);
       ++edges;
     });
   EXPECT_GT(edges, 2 * n);
@@ -382,10 +382,10 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
                          dual_graph_for(m, geometry,
                                                               P::decomposition_strategy(CGAL_ext::Decomposition_strategy::PAPER))})
     for(std::size_t f = 0; f < n; f += 7)
-      raw.for_each_neighbour(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
+      raw.for_each_neighbour_and_length(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge&, double length) {
         const auto& p = raw.centroid[f];
         const auto& q = raw.centroid[g];
-        EXPECT_LE(std::abs(e.length * unit - std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p),
+        EXPECT_LE(std::abs(length * unit - std::sqrt(CGAL_ext::internal::dot3(CGAL_ext::internal::sub(q, p),
                                                                                 CGAL_ext::internal::sub(q, p)))),
                   0.5 * unit);
       });
@@ -465,8 +465,8 @@ TEST(Segmentation, GeodesicsAfterACutAreThoseOfAFullSearch)
       for(std::size_t i = 1; i < path.size(); ++i) {
         ASSERT_TRUE(allowed[path[i]]);
         double edge = -1;
-        d.for_each_neighbour(path[i - 1], [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e) {
-          if(g == path[i]) edge = e.length;
+        d.for_each_neighbour_and_length(path[i - 1], [&](std::size_t g, const CGAL_ext::internal::Dual_edge&, double length) {
+          if(g == path[i]) edge = length;
         });
         ASSERT_GE(edge, 0) << "not neighbours";
         length += edge;

@@ -267,11 +267,11 @@ inline double strongest_concave_turning(const Dual_graph& d, const std::vector<i
   std::vector<double>& fold = w.fold;
   fold.assign(faces.size(), 0.0);
   for(std::size_t f : faces)
-    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+    d.for_each_neighbour_and_length(f, [&](std::size_t g, const Dual_edge& e, double length) {
       if(node[g] < 0 || g < f) return; // each edge of the band once
       double weight = 1;
-      if((label[f] == part) == (label[g] == part) && e.length > 0) {
-        const double away = (distance[g] - distance[f]) / e.length;
+      if((label[f] == part) == (label[g] == part) && length > 0) {
+        const double away = (distance[g] - distance[f]) / length;
         weight = (std::min)(1.0, away * away);
       }
       const double angle = std::acos((std::max)(-1.0f, (std::min)(1.0f, e.denoised_cos_angle)));

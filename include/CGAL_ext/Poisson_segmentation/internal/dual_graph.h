@@ -24,6 +24,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <queue>
 #include <utility>
@@ -35,8 +36,6 @@ namespace internal {
 /// An edge of the dual graph: two faces sharing a mesh edge (border edges have none).
 struct Dual_edge
 {
-  double length = 0;             ///< distance between the two faces' centroids (on the denoised surface with
-                                 ///< `denoised_geodesics`), a whole number of `Dual_graph::length_unit`
   double shared_edge_length = 0; ///< length of the mesh edge they share
   double cos_angle = 1;          ///< cosine of the angle between the face normals
   bool concave = false;          ///< the faces fold inwards at the shared edge
@@ -51,7 +50,12 @@ struct Dual_graph
   Graph graph;
   std::vector<std::array<double, 3>> centroid, normal;
   std::vector<double> area;
-  double length_unit = 1; ///< of the edges' `length` and so of geodesic distances (`path_length_unit`)
+  double length_unit = 1; ///< of the edges' lengths and so of geodesic distances (`path_length_unit`)
+  /// Per edge (by the graph's edge index), the distance between its faces' centroids (on the
+  /// denoised surface with `denoised_geodesics`), a whole number of `length_unit`. Apart from
+  /// the edges' other values: the searches read only these, and 4 bytes an edge keep more of
+  /// them in the cache than a field of `Dual_edge` did.
+  std::vector<std::uint32_t> edge_length;
 
   std::size_t number_of_faces() const { return area.size(); }
 
@@ -61,6 +65,14 @@ struct Dual_graph
   {
     for(auto e : boost::make_iterator_range(boost::out_edges(face, graph)))
       f(static_cast<std::size_t>(boost::target(e, graph)), graph[e]);
+  }
+
+  /// Calls `f(neighbour, edge, length)` for every dual edge out of face `face`.
+  template <typename Function>
+  void for_each_neighbour_and_length(std::size_t face, const Function& f) const
+  {
+    for(auto e : boost::make_iterator_range(boost::out_edges(face, graph)))
+      f(static_cast<std::size_t>(boost::target(e, graph)), graph[e], static_cast<double>(edge_length[e.idx]));
   }
 };
 
@@ -239,17 +251,21 @@ inline Face_frames face_frames(const Mesh_geometry& geometry, const std::vector<
   return frames;
 }
 
+/// The distance between two centroids in whole numbers of `length_unit` (at most the box's
+/// diagonal, 2^26 units: `path_length_unit`).
+inline std::uint32_t dual_edge_length(const std::array<double, 3>& from, const std::array<double, 3>& to,
+                                      double length_unit)
+{
+  const double units = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit);
+  return static_cast<std::uint32_t>((std::min)(units, 4294967295.0));
+}
+
 /// The dual edge between faces fi and gi of `d`, which share the mesh edge from `a` to `b`;
-/// `denoised` are the faces on the denoised surface, whose centroids measure the length with
-/// `denoised_lengths`, in whole numbers of `length_unit`.
+/// `denoised` are the faces on the denoised surface.
 inline Dual_edge dual_edge(const std::array<double, 3>& a, const std::array<double, 3>& b, std::size_t fi,
-                           std::size_t gi, const Dual_graph& d, const Face_frames& denoised, bool denoised_lengths,
-                           double length_unit)
+                           std::size_t gi, const Dual_graph& d, const Face_frames& denoised)
 {
   Dual_edge e;
-  const auto& from = denoised_lengths ? denoised.centroid[fi] : d.centroid[fi];
-  const auto& to = denoised_lengths ? denoised.centroid[gi] : d.centroid[gi];
-  e.length = std::nearbyint(std::sqrt(dot3(sub(to, from), sub(to, from))) / length_unit);
   e.shared_edge_length = std::sqrt(dot3(sub(b, a), sub(b, a)));
   e.cos_angle = (std::max)(-1.0, (std::min)(1.0, dot3(d.normal[fi], d.normal[gi])));
   // The neighbour's centroid above this face's plane: the surface folds inwards.
@@ -395,8 +411,17 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   const bool denoised_lengths = settings.denoised_geodesics;
   const auto edge_value = [&](auto h, std::size_t fi, std::size_t gi) {
     return dual_edge(geometry.points[static_cast<std::size_t>(get(vim, source(h, tm)))],
-                     geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))], fi, gi, d, denoised,
-                     denoised_lengths, length_unit);
+                     geometry.points[static_cast<std::size_t>(get(vim, target(h, tm)))], fi, gi, d, denoised);
+  };
+  // Each edge's length from its nodes' centroids, once the graph has put the edges in its order.
+  const auto measure_lengths = [&]() {
+    const auto& centroid = denoised_lengths ? denoised.centroid : d.centroid;
+    d.edge_length.resize(boost::num_edges(d.graph));
+    for_each_range(n, static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
+      for(std::size_t i = begin; i < end; ++i)
+        for(auto e : boost::make_iterator_range(boost::out_edges(i, d.graph)))
+          d.edge_length[e.idx] = dual_edge_length(centroid[i], centroid[boost::target(e, d.graph)], length_unit);
+    });
   };
   // Nodes in the order of their faces' indices (always with a subset; with CGAL's own index
   // maps for the whole mesh): the edges are then sorted by source as they come, the graph takes
@@ -416,6 +441,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   });
   if(!sorted) {
     d.graph = Dual_graph::Graph(boost::edges_are_unsorted_multi_pass, ends.begin(), ends.end(), props.begin(), n);
+    measure_lengths();
     return d;
   }
   d.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), n);
@@ -426,6 +452,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
       d.graph[Dual_graph::Graph::edge_descriptor(fi, k++)] = edge_value(h, fi, gi);
     });
   });
+  measure_lengths();
   return d;
 }
 
@@ -533,9 +560,9 @@ public:
     // Each face searched again starts at its best distance through a face that is not.
     std::vector<Vertex> starts;
     for(std::size_t f : again) {
-      m_dual->for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
-        if(!allowed[g] || m_again[g] || !(m_distance[g] + e.length < m_distance[f])) return;
-        m_distance[f] = m_distance[g] + e.length;
+      m_dual->for_each_neighbour_and_length(f, [&](std::size_t g, const Dual_edge&, double length) {
+        if(!allowed[g] || m_again[g] || !(m_distance[g] + length < m_distance[f])) return;
+        m_distance[f] = m_distance[g] + length;
         m_predecessor[f] = g;
       });
       if(m_distance[f] < std::numeric_limits<double>::infinity()) starts.push_back(static_cast<Vertex>(f));
@@ -583,7 +610,7 @@ private:
     const Index_map index = boost::get(boost::vertex_index, g);
     const auto distance = boost::make_iterator_property_map(m_distance.begin(), index);
     const auto predecessor = boost::make_iterator_property_map(m_predecessor.begin(), index);
-    const auto length = boost::get(&Dual_edge::length, g);
+    const auto length = boost::make_iterator_property_map(m_dual->edge_length.cbegin(), boost::get(boost::edge_index, g));
     using Heap_index = boost::iterator_property_map<std::vector<std::size_t>::iterator, Index_map>;
     using Queue = boost::d_ary_heap_indirect<Vertex, 4, Heap_index, decltype(distance), std::less<double>>;
     Queue queue(distance, Heap_index(m_heap_index.begin(), index), std::less<double>());

@@ -16,6 +16,7 @@
 
 #include <chrono>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -130,15 +131,18 @@ inline void restrict_dual_graph(const Dual_graph& d, const std::vector<std::size
   std::vector<Dual_edge> props;
   ends.reserve(edges);
   props.reserve(edges);
+  sub.edge_length.clear();
+  sub.edge_length.reserve(edges);
   for(std::size_t i = 0; i < m; ++i) {
     const std::size_t f = faces[i];
     sub.centroid[i] = d.centroid[f];
     sub.normal[i] = d.normal[f];
     sub.area[i] = d.area[f];
-    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
+    d.for_each_neighbour_and_length(f, [&](std::size_t h, const Dual_edge& e, double length) {
       if(local_face[h] == none) return;
       ends.emplace_back(i, local_face[h]);
       props.push_back(e);
+      sub.edge_length.push_back(static_cast<std::uint32_t>(length));
     });
   }
   sub.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), m, edges);
