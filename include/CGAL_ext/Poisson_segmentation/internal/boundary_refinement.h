@@ -66,13 +66,6 @@ struct Refinement_region
   std::size_t faces[2] = {0, 0};
 };
 
-// One arc of the refinement's flow network.
-struct Flow_arc
-{
-  std::size_t from, to;
-  double capacity;
-};
-
 /// What a refinement needs beyond its inputs, kept from one call to the next: the crease test
 /// builds a flow network for every cut it judges, and arrays of that size allocated afresh
 /// each time cost a page fault per page (18% of one grid's time on a cup, PSB 22).
@@ -83,9 +76,9 @@ struct Refinement_workspace
   Geodesic_search search;
   std::vector<long> node; ///< a face's node in the network, -1 outside it (all -1 between calls)
   std::vector<std::size_t> faces;
-  std::vector<Flow_arc> arcs;
-  std::vector<std::size_t> first_arc, position;
-  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  std::vector<char> rim;                            ///< per band face: 1 on the part's outer rim, 2 on the main part's
+  std::vector<std::size_t> first_arc, next_arc;     ///< per node, its first arc (arcs grouped by tail), the next to write
+  std::vector<std::pair<std::size_t, std::size_t>> ends, tied;
   std::vector<double> capacity, residual;
   std::vector<boost::graph_traits<boost::compressed_sparse_row_graph<boost::directedS>>::edge_descriptor> reverse,
       predecessor;
@@ -140,101 +133,115 @@ inline std::pair<double, double> band_half_widths(const Dual_graph& d, const std
 }
 
 /// The flow network of Eq. 13-14 on the band `w.faces` (by index, `w.node` their nodes), into
-/// `w.arcs`: each band edge both ways (arcs 2k and 2k + 1 are each other's reverse) with a
-/// capacity that falls with the crease cost, then the terminals' edges: the source (node
-/// faces.size()) to the band's rim on the part's side, the rim on the main part's side to the
-/// sink (faces.size() + 1). A side without a rim is anchored by its deepest band face.
+/// `w.ends`, `w.capacity` and `w.reverse`, its arcs grouped by tail: each band edge both ways
+/// with a capacity that falls with the crease cost, then the terminals' edges both ways: the
+/// source (node faces.size()) to the band's rim on the part's side, the rim on the main part's
+/// side to the sink (faces.size() + 1). A side without a rim is anchored by its deepest band
+/// face. The minimum cut's source side is the nodes the source reaches in the residual network
+/// of any maximum flow (capacities are whole units of 2^-24, so the flow's sums are exact): the
+/// arcs' order does not change it.
 inline void build_flow_network(const Dual_graph& d, const std::vector<int>& label, int part,
                                const std::vector<char>& region, const std::vector<double>& distance,
                                const Refinement_parameters& p, Refinement_workspace& w)
 {
+  using Arc_descriptor = boost::graph_traits<boost::compressed_sparse_row_graph<boost::directedS>>::edge_descriptor;
   const std::vector<std::size_t>& faces = w.faces;
   const std::vector<long>& node = w.node;
-  // Normalization of Eq. 13 over the band's edges.
+  const std::size_t nodes = faces.size() + 2, source = faces.size(), sink = faces.size() + 1;
+  // Normalization of Eq. 13 over the band's edges; the rims and each node's arc count.
   double cost_sum = 0, length_sum = 0;
   std::size_t edge_count = 0;
-  for(std::size_t f : faces)
-    d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge& e) {
+  std::vector<char>& rim = w.rim;
+  rim.assign(faces.size(), 0);
+  std::vector<std::size_t>& first = w.first_arc;
+  first.assign(nodes + 1, 0);
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    d.for_each_neighbour(faces[i], [&](std::size_t g, const Dual_edge& e) {
       if(node[g] >= 0) {
         cost_sum += crease_cost(e, p.convex_weight, p.denoised_creases);
         length_sum += e.shared_edge_length;
         ++edge_count;
+        ++first[i + 1];
+      } else if(region[g]) {
+        rim[i] |= label[g] == part ? 1 : 2; // a neighbour outside the band: f lies on its outer rim
       }
     });
   const double avg_cost = edge_count ? cost_sum / edge_count : 0;
   const double avg_length = edge_count ? length_sum / edge_count : 1;
-
-  std::vector<Flow_arc>& arcs = w.arcs;
-  arcs.clear();
-  auto add_pair = [&arcs](std::size_t a, std::size_t b, double capacity) {
-    arcs.push_back({a, b, capacity});
-    arcs.push_back({b, a, capacity});
-  };
-  const std::size_t source = faces.size(), sink = faces.size() + 1;
-  const double infinite = 1e30;
-  bool source_rim = false, sink_rim = false;
-  for(std::size_t i = 0; i < faces.size(); ++i) {
-    const std::size_t f = faces[i];
-    bool rim_part = false, rim_main = false;
-    d.for_each_neighbour(f, [&](std::size_t h, const Dual_edge& e) {
-      if(node[h] >= 0) {
-        if(static_cast<std::size_t>(node[h]) > i) { // each undirected edge once
-          double cap = 1.0 / (1.0 + (avg_cost > 0 ? crease_cost(e, p.convex_weight, p.denoised_creases) / avg_cost : 0.0));
-          if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
-          // In whole units of 2^-24, so that the flow's sums are exact in any order and cuts of
-          // equal cost in a turned copy stay equal, as `path_length_unit` keeps paths.
-          // (Scaled by a constant power of two, exactly as std::ldexp would, without its call.)
-          constexpr double steps = 16777216.0; // 2^24
-          cap = (std::max)(1.0, std::nearbyint(cap * steps)) / steps;
-          add_pair(i, static_cast<std::size_t>(node[h]), cap);
-        }
-      } else if(region[h]) {
-        // A neighbour outside the band: f lies on the band's outer rim.
-        (label[h] == part ? rim_part : rim_main) = true;
-      }
-    });
-    if(rim_part) add_pair(source, i, infinite);
-    if(rim_main) add_pair(i, sink, infinite);
-    source_rim |= rim_part;
-    sink_rim |= rim_main;
-  }
-  auto anchor = [&](int side, std::size_t terminal) {
+  const auto deepest = [&](int side) {
     std::size_t best = faces.size();
     for(std::size_t i = 0; i < faces.size(); ++i)
       if(label[faces[i]] == side && (best == faces.size() || distance[faces[i]] > distance[faces[best]])) best = i;
-    if(best < faces.size()) add_pair(terminal, best, infinite);
+    return best;
   };
-  if(!source_rim) anchor(part, source);
-  if(!sink_rim) anchor(0, sink);
+  bool source_rim = false, sink_rim = false;
+  for(char r : rim) {
+    source_rim |= (r & 1) != 0;
+    sink_rim |= (r & 2) != 0;
+  }
+  // A node tied to a terminal, by the rim or as its side's anchor.
+  std::vector<std::pair<std::size_t, std::size_t>>& tied = w.tied; // (band node, terminal)
+  tied.clear();
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    if(rim[i] & 1) tied.emplace_back(i, source);
+    if(rim[i] & 2) tied.emplace_back(i, sink);
+  }
+  if(!source_rim && deepest(part) < faces.size()) tied.emplace_back(deepest(part), source);
+  if(!sink_rim && deepest(0) < faces.size()) tied.emplace_back(deepest(0), sink);
+  for(const auto& t : tied) {
+    ++first[t.first + 1];
+    ++first[t.second + 1];
+  }
+  for(std::size_t v = 0; v < nodes; ++v) first[v + 1] += first[v];
+  const std::size_t arcs = first[nodes];
+  w.ends.resize(arcs);
+  w.capacity.resize(arcs);
+  w.reverse.assign(arcs, Arc_descriptor(nodes, 0)); // unpaired
+  std::vector<std::size_t>& next = w.next_arc;
+  next.assign(first.begin(), first.end() - 1);
+  const double infinite = 1e30;
+  // The band edges, each pair of arcs with the capacity of the edge seen from its lower node.
+  for(std::size_t i = 0; i < faces.size(); ++i)
+    d.for_each_neighbour(faces[i], [&](std::size_t h, const Dual_edge& e) {
+      if(node[h] < 0) return;
+      const std::size_t j = static_cast<std::size_t>(node[h]), k = next[i]++;
+      w.ends[k] = {i, j};
+      if(j < i) { // the pair's first arc is j's, made before (the first unpaired one: faces may share two edges)
+        std::size_t back = first[j];
+        while(w.ends[back].second != i || w.reverse[back].src != nodes) ++back;
+        w.capacity[k] = w.capacity[back];
+        w.reverse[k] = Arc_descriptor(j, back);
+        w.reverse[back] = Arc_descriptor(i, k);
+        return;
+      }
+      double cap = 1.0 / (1.0 + (avg_cost > 0 ? crease_cost(e, p.convex_weight, p.denoised_creases) / avg_cost : 0.0));
+      if(p.weight_by_edge_length) cap *= e.shared_edge_length / avg_length;
+      // In whole units of 2^-24, so that the flow's sums are exact in any order and cuts of
+      // equal cost in a turned copy stay equal, as `path_length_unit` keeps paths.
+      // (Scaled by a constant power of two, exactly as std::ldexp would, without its call.)
+      constexpr double steps = 16777216.0; // 2^24
+      w.capacity[k] = (std::max)(1.0, std::nearbyint(cap * steps)) / steps;
+    });
+  for(const auto& t : tied) {
+    const std::size_t a = next[t.first]++, b = next[t.second]++;
+    w.ends[a] = {t.first, t.second};
+    w.ends[b] = {t.second, t.first};
+    w.capacity[a] = w.capacity[b] = infinite;
+    w.reverse[a] = Arc_descriptor(t.second, b);
+    w.reverse[b] = Arc_descriptor(t.first, a);
+  }
 }
 
-/// The maximum flow of `w.arcs` on `vertices` nodes from `source` to `sink`
+/// The maximum flow of the network `build_flow_network` made, from `source` to `sink`
 /// (`boost::boykov_kolmogorov_max_flow`); the source's side of the minimum cut is the nodes
 /// whose `w.colour` is the source's.
-inline double maximum_flow(Refinement_workspace& w, std::size_t vertices, std::size_t source, std::size_t sink)
+inline double maximum_flow(Refinement_workspace& w, std::size_t source, std::size_t sink)
 {
-  const std::vector<Flow_arc>& arcs = w.arcs;
-  // As a compressed sparse row graph: arcs grouped by tail, each tail's in the order made (the
-  // order of an adjacency list's out-edges, so the cut is the same).
   using Network = boost::compressed_sparse_row_graph<boost::directedS>;
   using Arc_descriptor = boost::graph_traits<Network>::edge_descriptor;
-  w.first_arc.assign(vertices + 1, 0);
-  w.position.resize(arcs.size());
-  w.ends.resize(arcs.size());
-  w.capacity.resize(arcs.size());
-  w.residual.assign(arcs.size(), 0.0);
-  for(const Flow_arc& arc : arcs) ++w.first_arc[arc.from + 1];
-  for(std::size_t v = 0; v < vertices; ++v) w.first_arc[v + 1] += w.first_arc[v];
-  for(std::size_t k = 0; k < arcs.size(); ++k) {
-    w.position[k] = w.first_arc[arcs[k].from]++;
-    w.ends[w.position[k]] = {arcs[k].from, arcs[k].to};
-    w.capacity[w.position[k]] = arcs[k].capacity;
-  }
-  w.reverse.resize(arcs.size());
-  for(std::size_t k = 0; k < arcs.size(); ++k)
-    w.reverse[w.position[k]] = Arc_descriptor(arcs[k ^ 1].from, w.position[k ^ 1]);
-  const Network g(boost::edges_are_sorted, w.ends.begin(), w.ends.end(), vertices, arcs.size());
-
+  const std::size_t vertices = w.first_arc.size() - 1;
+  const Network g(boost::edges_are_sorted, w.ends.begin(), w.ends.end(), vertices, w.ends.size());
+  w.residual.assign(w.ends.size(), 0.0);
   // The maps start as the library's own overloads start them.
   w.colour.assign(vertices, boost::default_color_type());
   w.predecessor.assign(vertices, Arc_descriptor());
@@ -343,7 +350,7 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
 
   build_flow_network(d, label, part, *r.region, distance, p, w);
   const std::size_t source = faces.size();
-  report.flow = maximum_flow(w, faces.size() + 2, source, faces.size() + 1);
+  report.flow = maximum_flow(w, source, faces.size() + 1);
   const auto source_colour = w.colour[source];
   for(std::size_t i = 0; i < faces.size(); ++i) {
     const int wanted = w.colour[i] == source_colour ? part : 0;

@@ -166,33 +166,47 @@ inline void subdivide_parts(const Dual_graph& d, const std::vector<double>& sign
   for(std::size_t part = 0; part < parts; ++part) {
     const std::vector<std::size_t>& faces = faces_of[part];
     if(faces.size() < 2 * p.min_faces || faces.size() < 2) continue; // no two parts could survive
+    // A part of most of the graph is decomposed on the graph itself, its faces marked: a copy
+    // would hold nearly the whole graph twice (8 MB of PSB 305's peak, 55k faces). Either way
+    // the faces keep their order, so every tie resolves alike and the labels are the same.
+    const bool in_place = 2 * faces.size() > n;
     Dual_graph sub;
-    restrict_dual_graph(d, faces, local_face, sub);
-    std::vector<double> sub_signature(faces.size());
-    for(std::size_t i = 0; i < faces.size(); ++i) sub_signature[i] = signature[faces[i]];
-    const std::vector<char> all(faces.size(), 1);
+    std::vector<double> sub_signature;
+    std::vector<char> in_part;
+    if(in_place) {
+      in_part.assign(n, 0);
+      for(std::size_t f : faces) in_part[f] = 1;
+    } else {
+      restrict_dual_graph(d, faces, local_face, sub);
+      sub_signature.resize(faces.size());
+      for(std::size_t i = 0; i < faces.size(); ++i) sub_signature[i] = signature[faces[i]];
+      in_part.assign(faces.size(), 1);
+    }
+    const Dual_graph& pd = in_place ? d : sub;
+    const std::vector<double>& part_signature = in_place ? signature : sub_signature;
+    const auto face_of = [&](std::size_t f) { return in_place ? f : faces[f]; };
     std::vector<int> sub_label;
     std::vector<double> w_diff;
     std::vector<Decomposition_step> sub_log;
     const std::size_t first_refinement = stats.refinements.size();
-    const std::size_t k = decompose_level(sub, sub_signature, all, max_signature_face(sub_signature, all), level + 1, p,
-                                          sub_label, w_diff, sub_log, stats);
+    const std::size_t k = decompose_level(pd, part_signature, in_part, max_signature_face(part_signature, in_part),
+                                          level + 1, p, sub_label, w_diff, sub_log, stats);
     for(Decomposition_step& step : sub_log) {
-      step.core_face = faces[step.core_face];
-      step.far_face = faces[step.far_face];
-      step.peak_face = faces[step.peak_face];
+      step.core_face = face_of(step.core_face);
+      step.far_face = face_of(step.far_face);
+      step.peak_face = face_of(step.peak_face);
     }
     log.insert(log.end(), sub_log.begin(), sub_log.end());
     if(k < 2) continue;
     std::vector<Part_node> sub_nodes(k);
     for(std::size_t q = 1; q < k; ++q) sub_nodes[q] = {0, level + 1, w_diff[q]};
-    subdivide_parts(sub, sub_signature, sub_label, sub_nodes, level + 1, p, log, stats);
+    subdivide_parts(pd, part_signature, sub_label, sub_nodes, level + 1, p, log, stats);
     // Sub-label 0 stays `part`; sub-label q becomes the next free label.
     const int first_new = static_cast<int>(nodes.size()) - 1;
     for(std::size_t i = first_refinement; i < stats.refinements.size(); ++i)
       stats.refinements[i].part = stats.refinements[i].part > 0 ? first_new + stats.refinements[i].part : static_cast<int>(part);
-    for(std::size_t i = 0; i < faces.size(); ++i)
-      if(sub_label[i] > 0) label[faces[i]] = first_new + sub_label[i];
+    for(std::size_t i = 0; i < pd.number_of_faces(); ++i)
+      if(sub_label[i] > 0) label[face_of(i)] = first_new + sub_label[i];
     for(std::size_t q = 1; q < sub_nodes.size(); ++q) {
       Part_node node = sub_nodes[q];
       node.parent = node.parent == 0 ? static_cast<int>(part) : first_new + node.parent;

@@ -106,7 +106,8 @@ inline Path_split split_path(const std::vector<double>& path_signature)
   return s;
 }
 
-/// The part (label >= 1) most often met within `rings` dual rings around `face`, 0 for none.
+/// The part (label >= 1) most often met within `rings` dual rings around `face`, 0 for none;
+/// the rings stay within the component (label >= 0), as they do on a copy of it.
 inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std::size_t face, int rings)
 {
   std::vector<std::size_t> frontier = {face}, next;
@@ -116,7 +117,7 @@ inline int adjacent_part(const Dual_graph& d, const std::vector<int>& label, std
     next.clear();
     for(std::size_t f : frontier)
       d.for_each_neighbour(f, [&](std::size_t g, const Dual_edge&) {
-        if(std::find(seen.begin(), seen.end(), g) != seen.end()) return;
+        if(label[g] < 0 || std::find(seen.begin(), seen.end(), g) != seen.end()) return;
         seen.push_back(g);
         next.push_back(g);
         if(label[g] >= 1) {

@@ -157,7 +157,8 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
 
   // Several components: each is segmented as its own problem (its faces renumbered in their
   // order, so ties resolve as on the whole mesh) and costs in proportion to its size, not the
-  // mesh's: a scan in hundreds of pieces stays linear. One component uses the whole mesh's.
+  // mesh's: a scan in hundreds of pieces stays linear. A component of most of the mesh is
+  // segmented on the mesh's own graph, its faces marked, rather than on a copy of nearly all of it.
   const bool use_regions = s.method == Segmentation_method::RECURSIVE_POISSON &&
                            s.core_selection == Core_face_selection::NEAREST_TO_DEEPEST_VOXEL;
   const Voxel_regions regions = use_regions ? voxel_regions(r.grid, r.solution.potential) : Voxel_regions();
@@ -169,7 +170,7 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   std::vector<Part_node> nodes;
   std::size_t next_label = 0;
   for(std::size_t c : order) {
-    const bool whole = components == 1;
+    const bool whole = 2 * faces_of[c].size() > n;
     if(!whole) extract_component(dual, *r.geometry, r.face_signature, faces_of[c], local_face, local_vertex, sub);
     const Dual_graph& cd = whole ? dual : sub.dual;
     std::vector<char> in_component(cd.number_of_faces(), whole ? 0 : 1);
