@@ -42,6 +42,14 @@ Mesh_result segment_mesh(const Options& o)
   // A flat shape encloses nothing: the grid could still put voxel centres on its plane.
   const std::string flat = tools::flat_shape(in);
   if(!flat.empty()) throw std::runtime_error((o.mesh.empty() ? std::string("input") : o.mesh) + ": " + flat);
+  result.faces = in.stand_in.size();
+  result.vertices = in.points.size();
+  // The file's own polygons and points are written back only by --ply, --obj and --parts-dir;
+  // without those they go before the segmentation (a vector per face: 4 MB of PSB 305's peak).
+  if(o.ply_file.empty() && o.obj_file.empty() && o.parts_dir.empty()) {
+    std::vector<std::vector<std::size_t>>().swap(in.polygons);
+    std::vector<tools::Point>().swap(in.points);
+  }
   const bool poisson_labels = o.method != "sdf" && !o.signature_only;
   auto segment = [&](const auto& parameters) {
     auto label_map = in.mesh.add_property_map<Face, std::size_t>("f:poisson_label", 0).first;
@@ -107,9 +115,7 @@ Mesh_result segment_mesh(const Options& o)
     CGAL::Polygon_mesh_processing::self_intersections(in.mesh, std::back_inserter(pairs));
     result.self_intersections = pairs.size();
   }
-  result.faces = in.polygons.size();
   result.triangles = in.mesh.number_of_faces();
-  result.vertices = in.points.size();
   result.repairs = in.repairs;
   rusage usage{};
   if(getrusage(RUSAGE_SELF, &usage) == 0) result.peak_memory_mb = usage.ru_maxrss / 1024.0; // kilobytes on Linux

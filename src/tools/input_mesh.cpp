@@ -291,8 +291,8 @@ Input_mesh generated_input_mesh()
 
 std::vector<double> per_input_face_mean(const Input_mesh& in, const std::vector<double>& value)
 {
-  std::vector<double> sum(in.polygons.size(), 0.0);
-  std::vector<int> count(in.polygons.size(), 0);
+  std::vector<double> sum(in.stand_in.size(), 0.0);
+  std::vector<int> count(in.stand_in.size(), 0);
   for(std::size_t t = 0; t < value.size(); ++t) {
     sum[in.input_face[t]] += value[t];
     ++count[in.input_face[t]];
@@ -304,8 +304,8 @@ std::vector<double> per_input_face_mean(const Input_mesh& in, const std::vector<
 
 std::vector<std::size_t> per_input_face_label(const Input_mesh& in, const std::vector<std::size_t>& label)
 {
-  std::vector<std::size_t> result(in.polygons.size(), 0);
-  std::vector<std::vector<std::size_t>> of_face(in.polygons.size());
+  std::vector<std::size_t> result(in.stand_in.size(), 0);
+  std::vector<std::vector<std::size_t>> of_face(in.stand_in.size());
   for(std::size_t t = 0; t < label.size(); ++t) of_face[in.input_face[t]].push_back(label[t]);
   for(std::size_t f = 0; f < of_face.size(); ++f) {
     auto& l = of_face[f];
@@ -331,7 +331,7 @@ std::vector<std::size_t> per_input_face_label(const Input_mesh& in, const std::v
 
 std::vector<double> input_face_areas(const Input_mesh& in)
 {
-  std::vector<double> area(in.polygons.size(), 0.0);
+  std::vector<double> area(in.stand_in.size(), 0.0);
   for(auto f : in.mesh.faces())
     area[in.input_face[static_cast<std::size_t>(f)]] += CGAL::Polygon_mesh_processing::face_area(f, in.mesh);
   return area;

@@ -39,7 +39,7 @@ struct Input_mesh
   std::vector<std::vector<std::size_t>> polygons; // as in the file
   Mesh mesh;
   std::vector<std::size_t> input_face;
-  std::vector<std::size_t> stand_in; // per input face; meaningful where it gave no triangle
+  std::vector<std::size_t> stand_in; // per input face (its size is their count); meaningful where it gave no triangle
   Input_repairs repairs;
 };
 

@@ -444,7 +444,7 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
     measure_lengths();
     return d;
   }
-  d.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), n);
+  d.graph = Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), n, ends.size());
   std::vector<std::pair<std::size_t, std::size_t>>().swap(ends);
   for_each_range(node_faces.size(), static_cast<unsigned>(ranges), 20000, [&](std::size_t begin, std::size_t end, std::size_t r) {
     std::size_t k = offset[r];
@@ -499,7 +499,7 @@ public:
       m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph)),
       m_again(d.number_of_faces(), 0), m_heap_index(d.number_of_faces(), 0)
   {
-    for(std::size_t f = 0; f < m_predecessor.size(); ++f) m_predecessor[f] = f;
+    for(std::size_t f = 0; f < m_predecessor.size(); ++f) m_predecessor[f] = static_cast<std::uint32_t>(f);
   }
 
   /// Distances from `sources` through the faces with `allowed[f]` only, and the shortest-path
@@ -510,7 +510,7 @@ public:
   {
     for(std::size_t f : m_reached) {
       m_distance[f] = std::numeric_limits<double>::infinity();
-      m_predecessor[f] = f;
+      m_predecessor[f] = static_cast<std::uint32_t>(f);
       boost::put(m_colour, static_cast<Vertex>(f), boost::two_bit_white);
     }
     m_reached.clear();
@@ -547,7 +547,7 @@ public:
     }
     const auto forget = [&](std::size_t f) {
       m_distance[f] = std::numeric_limits<double>::infinity();
-      m_predecessor[f] = f;
+      m_predecessor[f] = static_cast<std::uint32_t>(f);
       boost::put(m_colour, static_cast<Vertex>(f), boost::two_bit_white);
     };
     for(std::size_t f : m_reached)
@@ -563,7 +563,7 @@ public:
       m_dual->for_each_neighbour_and_length(f, [&](std::size_t g, const Dual_edge&, double length) {
         if(!allowed[g] || m_again[g] || !(m_distance[g] + length < m_distance[f])) return;
         m_distance[f] = m_distance[g] + length;
-        m_predecessor[f] = g;
+        m_predecessor[f] = static_cast<std::uint32_t>(g);
       });
       if(m_distance[f] < std::numeric_limits<double>::infinity()) starts.push_back(static_cast<Vertex>(f));
     }
@@ -611,7 +611,7 @@ private:
     const auto distance = boost::make_iterator_property_map(m_distance.begin(), index);
     const auto predecessor = boost::make_iterator_property_map(m_predecessor.begin(), index);
     const auto length = boost::make_iterator_property_map(m_dual->edge_length.cbegin(), boost::get(boost::edge_index, g));
-    using Heap_index = boost::iterator_property_map<std::vector<std::size_t>::iterator, Index_map>;
+    using Heap_index = boost::iterator_property_map<std::vector<std::uint32_t>::iterator, Index_map>;
     using Queue = boost::d_ary_heap_indirect<Vertex, 4, Heap_index, decltype(distance), std::less<double>>;
     Queue queue(distance, Heap_index(m_heap_index.begin(), index), std::less<double>());
     boost::detail::dijkstra_bfs_visitor<Recorder, Queue, decltype(length), decltype(predecessor), decltype(distance),
@@ -627,11 +627,11 @@ private:
 
   const Dual_graph* m_dual;
   std::vector<double> m_distance;
-  std::vector<std::size_t> m_predecessor;
+  std::vector<std::uint32_t> m_predecessor; // face indices: a mesh of 2^32 faces would not fit in memory
   boost::two_bit_color_map<Index_map> m_colour;
   std::vector<std::size_t> m_reached, m_settled;
   std::vector<char> m_again; // the faces `run_after_removal` searches again
-  std::vector<std::size_t> m_heap_index; // each queued face's place in the heap (only those are read)
+  std::vector<std::uint32_t> m_heap_index; // each queued face's place in the heap (only those are read)
   double m_radius = std::numeric_limits<double>::infinity();
   bool m_exhausted = true;
 };

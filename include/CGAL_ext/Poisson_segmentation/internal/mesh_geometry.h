@@ -199,8 +199,9 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
   for(auto f : faces(tm)) {
     const std::size_t id = static_cast<std::size_t>(get(fim, f));
     if(id >= g.faces.size()) g.faces.resize(id + 1);
-    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm))
-      g.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
+    const auto around = CGAL::vertices_around_face(halfedge(f, tm), tm);
+    g.faces[id].reserve(static_cast<std::size_t>(std::distance(around.begin(), around.end()))); // not 4 for 3
+    for(auto v : around) g.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
   }
   close_holes(tm, vim, g);
   return g;
