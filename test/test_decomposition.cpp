@@ -12,6 +12,7 @@
 #include <CGAL/Subdivision_method_3/subdivision_methods_3.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <limits>
 #include <map>
@@ -667,4 +668,69 @@ TEST(Segmentation, RefinementMovesCutsOntoConcaveCreasesWithoutLengthening)
     EXPECT_GT(after.second, before.second + 0.01); // more concave on average
     EXPECT_LE(after.first, before.first);          // and not longer
   }
+}
+
+TEST(Segmentation, APartDecomposedInPlaceGetsTheLabelsOfItsCopy)
+{
+  // A part of more than half the graph is decomposed again on the graph itself, its faces
+  // marked; a smaller one on a copy of its faces. The same torso both ways: on the shape's own
+  // graph (in place) and on a graph holding the shape twice, the second copy unlabelled, where
+  // the torso is under half (a copy). Its second-level labels must be the same.
+  const auto soup = tools::make_articulated_shape_mesh(tools::make_standard_articulated_shape(4));
+  Mesh m = to_mesh(soup);
+  const auto np = CGAL::parameters::default_values();
+  const auto r = CGAL_ext::internal::compute_poisson_signature(m, np, CGAL_ext::internal::read_signature_settings(np));
+  const auto dual = dual_graph_for(m, *r.geometry, np);
+  const std::size_t n = dual.number_of_faces();
+  std::vector<int> label(soup.labels.begin(), soup.labels.end()); // the torso 0, the limbs 1..
+  const int parts = *std::max_element(label.begin(), label.end()) + 1;
+  const std::size_t torso = static_cast<std::size_t>(std::count(label.begin(), label.end(), 0));
+  ASSERT_GT(2 * torso, n); // in place on the shape's own graph...
+  ASSERT_LT(2 * torso, 2 * n); // ...and on a copy when the graph holds the shape twice
+
+  // The graph twice: the same edges, lengths and faces, the second copy's indices shifted by n.
+  CGAL_ext::internal::Dual_graph twice;
+  std::vector<std::pair<std::size_t, std::size_t>> ends;
+  std::vector<CGAL_ext::internal::Dual_edge> props;
+  for(std::size_t copy = 0; copy < 2; ++copy)
+    for(std::size_t f = 0; f < n; ++f)
+      dual.for_each_neighbour_and_length(f, [&](std::size_t g, const CGAL_ext::internal::Dual_edge& e, double length) {
+        ends.emplace_back(copy * n + f, copy * n + g);
+        props.push_back(e);
+        twice.edge_length.push_back(static_cast<std::uint32_t>(length));
+      });
+  twice.graph = CGAL_ext::internal::Dual_graph::Graph(boost::edges_are_sorted, ends.begin(), ends.end(), props.begin(), 2 * n);
+  for(std::size_t copy = 0; copy < 2; ++copy) {
+    twice.centroid.insert(twice.centroid.end(), dual.centroid.begin(), dual.centroid.end());
+    twice.normal.insert(twice.normal.end(), dual.normal.begin(), dual.normal.end());
+    twice.area.insert(twice.area.end(), dual.area.begin(), dual.area.end());
+  }
+  twice.length_unit = dual.length_unit;
+  std::vector<double> signature = r.face_signature;
+  std::vector<double> signature_twice = signature;
+  signature_twice.insert(signature_twice.end(), signature.begin(), signature.end());
+  std::vector<int> label_twice = label;
+  label_twice.resize(2 * n, -1);
+
+  CGAL_ext::internal::Level_parameters p;
+  p.min_faces = n / 100;
+  p.part_exit_threshold = 0.1; // cuts on the torso, so that there is something to compare
+  p.decomposition.min_concave_share = 0;
+  const auto subdivide = [&](const CGAL_ext::internal::Dual_graph& d, const std::vector<double>& s, std::vector<int>& l) {
+    std::vector<CGAL_ext::internal::Part_node> nodes(static_cast<std::size_t>(parts));
+    std::vector<CGAL_ext::Decomposition_step> log;
+    CGAL_ext::Poisson_segmentation_statistics stats;
+    CGAL_ext::internal::subdivide_parts(d, s, l, nodes, 1, p, log, stats);
+    return nodes.size();
+  };
+  const std::size_t in_place = subdivide(dual, signature, label);
+  const std::size_t on_copies = subdivide(twice, signature_twice, label_twice);
+  EXPECT_EQ(in_place, on_copies);
+  std::size_t torso_cut = 0;
+  for(std::size_t f = 0; f < n; ++f) {
+    EXPECT_EQ(label[f], label_twice[f]) << "face " << f;
+    torso_cut += soup.labels[f] == 0 && label[f] != 0;
+  }
+  EXPECT_GT(torso_cut, 0u); // the torso was decomposed again, not left whole
+  for(std::size_t f = n; f < 2 * n; ++f) EXPECT_EQ(label_twice[f], -1);
 }
