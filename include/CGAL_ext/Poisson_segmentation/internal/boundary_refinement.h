@@ -186,8 +186,12 @@ inline void build_flow_network(const Dual_graph& d, const std::vector<int>& labe
     if(rim[i] & 1) tied.emplace_back(i, source);
     if(rim[i] & 2) tied.emplace_back(i, sink);
   }
-  if(!source_rim && deepest(part) < faces.size()) tied.emplace_back(deepest(part), source);
-  if(!sink_rim && deepest(0) < faces.size()) tied.emplace_back(deepest(0), sink);
+  const auto anchor = [&](int side, std::size_t terminal) {
+    const std::size_t best = deepest(side);
+    if(best < faces.size()) tied.emplace_back(best, terminal);
+  };
+  if(!source_rim) anchor(part, source);
+  if(!sink_rim) anchor(0, sink);
   for(const auto& t : tied) {
     ++first[t.first + 1];
     ++first[t.second + 1];

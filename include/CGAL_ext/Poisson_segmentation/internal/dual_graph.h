@@ -52,9 +52,8 @@ struct Dual_graph
   std::vector<double> area;
   double length_unit = 1; ///< of the edges' lengths and so of geodesic distances (`path_length_unit`)
   /// Per edge (by the graph's edge index), the distance between its faces' centroids (on the
-  /// denoised surface with `denoised_geodesics`), a whole number of `length_unit`. Apart from
-  /// the edges' other values: the searches read only these, and 4 bytes an edge keep more of
-  /// them in the cache than a field of `Dual_edge` did.
+  /// denoised surface with `denoised_geodesics`), a whole number of `length_unit` (so 4 bytes
+  /// suffice). Apart from the edges' other values, which the searches do not read.
   std::vector<std::uint32_t> edge_length;
 
   std::size_t number_of_faces() const { return area.size(); }
