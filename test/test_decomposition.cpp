@@ -403,7 +403,7 @@ TEST(Segmentation, GeodesicsOfATurnedMeshAreExactlyTheOriginals)
     EXPECT_EQ(from_a.distances(), from_c.distances()) << source;
     EXPECT_EQ(from_a.settled(), from_b.settled()) << source;
     EXPECT_EQ(from_a.settled(), from_c.settled()) << source;
-    for(std::size_t target : {n / 3, 2 * n / 3, from_a.settled().back()}) {
+    for(std::size_t target : {n / 3, 2 * n / 3, static_cast<std::size_t>(from_a.settled().back())}) {
       EXPECT_EQ(from_a.path_to(target), from_b.path_to(target)) << source << " to " << target;
       EXPECT_EQ(from_a.path_to(target), from_c.path_to(target)) << source << " to " << target;
     }
@@ -447,7 +447,7 @@ TEST(Segmentation, GeodesicsAfterACutAreThoseOfAFullSearch)
     full.run(sources, allowed);
     EXPECT_EQ(updated.distances(), full.distances()) << removal.first;
     EXPECT_NE(updated.distances(), before) << removal.first << ": some path should have run through it";
-    std::vector<std::size_t> a = updated.settled(), b = full.settled();
+    CGAL_ext::internal::Geodesic_search::Face_list a = updated.settled(), b = full.settled();
     for(std::size_t i = 1; i < a.size(); ++i) ASSERT_LE(updated.distance(a[i - 1]), updated.distance(a[i])) << removal.first;
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
@@ -546,7 +546,7 @@ TEST(Segmentation, TheCutIsTheShortestContourInItsWindow)
   search.run({0}, remaining);
   const std::size_t far = search.settled().back();
   search.run({far}, remaining);
-  const std::vector<std::size_t> order = search.settled();
+  const CGAL_ext::internal::Geodesic_search::Face_list order = search.settled();
   const std::vector<double>& dist = search.distances();
   std::vector<char> in_core(n, 0), inside(n, 0);
   const std::size_t core = order[order.size() * 3 / 4];

@@ -293,7 +293,7 @@ inline double strongest_concave_turning(const Dual_graph& d, const std::vector<i
   // The faces by offset from the cut, without a sort: the search settles them by distance.
   std::vector<std::pair<double, double>>& profile = w.profile;
   profile.clear();
-  const std::vector<std::size_t>& settled = w.search.settled();
+  const Geodesic_search::Face_list& settled = w.search.settled();
   for(auto f = settled.rbegin(); f != settled.rend(); ++f)
     if(node[*f] >= 0 && label[*f] == part) profile.emplace_back(-distance[*f], fold[static_cast<std::size_t>(node[*f])]);
   for(std::size_t f : settled)

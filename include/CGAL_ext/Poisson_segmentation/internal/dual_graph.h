@@ -476,13 +476,13 @@ class Geodesic_search
     template <typename G>
     void discover_vertex(Vertex v, const G&) const
     {
-      search->m_reached.push_back(static_cast<std::size_t>(v));
+      search->m_reached.push_back(static_cast<std::uint32_t>(v));
     }
     template <typename G>
     void examine_vertex(Vertex v, const G&) const
     {
       if(search->m_distance[v] > search->m_radius) throw Radius_reached();
-      search->m_settled.push_back(static_cast<std::size_t>(v));
+      search->m_settled.push_back(static_cast<std::uint32_t>(v));
     }
   };
 
@@ -493,6 +493,10 @@ class Geodesic_search
   };
 
 public:
+  /// Faces by index, 32 bits each (as the predecessors and heap places below): a mesh of 2^32
+  /// faces would not fit in memory.
+  using Face_list = std::vector<std::uint32_t>;
+
   explicit Geodesic_search(const Dual_graph& d)
     : m_dual(&d), m_distance(d.number_of_faces(), std::numeric_limits<double>::infinity()),
       m_predecessor(d.number_of_faces()), m_colour(d.number_of_faces(), boost::get(boost::vertex_index, d.graph)),
@@ -566,12 +570,12 @@ public:
       });
       if(m_distance[f] < std::numeric_limits<double>::infinity()) starts.push_back(static_cast<Vertex>(f));
     }
-    std::vector<std::size_t> kept;
+    Face_list kept;
     kept.swap(m_settled);
     search(starts, m_again);
     for(std::size_t f : again) m_again[f] = 0;
     // Both lists are by nondecreasing distance.
-    std::vector<std::size_t> settled(kept.size() + m_settled.size());
+    Face_list settled(kept.size() + m_settled.size());
     std::merge(kept.begin(), kept.end(), m_settled.begin(), m_settled.end(), settled.begin(),
                [&](std::size_t a, std::size_t b) { return m_distance[a] < m_distance[b]; });
     m_settled.swap(settled);
@@ -581,9 +585,9 @@ public:
   const std::vector<double>& distances() const { return m_distance; }
   double distance(std::size_t f) const { return m_distance[f]; }
   /// The faces the last search reached (a finite distance), in the order it found them.
-  const std::vector<std::size_t>& reached() const { return m_reached; }
+  const Face_list& reached() const { return m_reached; }
   /// The faces whose distance is final, by non-decreasing distance: all within the radius.
-  const std::vector<std::size_t>& settled() const { return m_settled; }
+  const Face_list& settled() const { return m_settled; }
   /// Whether the last search settled every face it could reach (it did not stop at its radius).
   bool exhausted() const { return m_exhausted; }
 
@@ -626,9 +630,9 @@ private:
 
   const Dual_graph* m_dual;
   std::vector<double> m_distance;
-  std::vector<std::uint32_t> m_predecessor; // face indices: a mesh of 2^32 faces would not fit in memory
+  std::vector<std::uint32_t> m_predecessor;
   boost::two_bit_color_map<Index_map> m_colour;
-  std::vector<std::size_t> m_reached, m_settled;
+  Face_list m_reached, m_settled;
   std::vector<char> m_again; // the faces `run_after_removal` searches again
   std::vector<std::uint32_t> m_heap_index; // each queued face's place in the heap (only those are read)
   double m_radius = std::numeric_limits<double>::infinity();

@@ -173,7 +173,7 @@ inline int stump_owner(const Dual_graph& d, const std::vector<int>& label, const
 /// faces by nondecreasing `dist` (a search's settled faces); the contour stops short of the
 /// core. Returns `radius` unless a contour is strictly shorter than its own. `inside` is a
 /// zeroed workspace, zeroed again on return.
-inline double shortest_contour_radius(const Dual_graph& d, const std::vector<std::size_t>& order,
+inline double shortest_contour_radius(const Dual_graph& d, const Geodesic_search::Face_list& order,
                                       const std::vector<double>& dist, const std::vector<char>& remaining,
                                       const std::vector<char>& in_core, double radius, double r_lo, double r_hi,
                                       std::vector<char>& inside)
@@ -209,14 +209,14 @@ inline double shortest_contour_radius(const Dual_graph& d, const std::vector<std
 inline std::size_t farthest_candidate(const Geodesic_search& from_core, const std::vector<char>& candidate,
                                       const std::vector<char>& remaining, std::size_t& next_far)
 {
-  const std::vector<std::size_t>& settled = from_core.settled();
+  const Geodesic_search::Face_list& settled = from_core.settled();
   const auto open = [&](std::size_t f) { return candidate[f] && remaining[f]; };
   while(next_far > 0 && !open(settled[next_far - 1])) --next_far;
   if(next_far == 0) return candidate.size();
   std::size_t far = settled[next_far - 1];
   const double far_distance = from_core.distance(far);
   for(std::size_t i = next_far - 1; i > 0 && from_core.distance(settled[i - 1]) == far_distance; --i)
-    if(open(settled[i - 1])) far = (std::min)(far, settled[i - 1]);
+    if(open(settled[i - 1])) far = (std::min)(far, static_cast<std::size_t>(settled[i - 1]));
   return far;
 }
 
