@@ -86,16 +86,19 @@ struct Refinement_workspace
   std::vector<std::size_t> flow_distance;
   std::vector<double> fold;                         ///< per band face, of `strongest_concave_turning`
   std::vector<std::pair<double, double>> profile;   ///< its faces by offset from the cut
+  bool components_needed = false;                   ///< of the last `band_half_widths`
 };
 
 /// The half-widths of the band on the part's side and the main part's: `band` times the square
 /// root of the part's area, at most half as deep as the side reaches from the boundary (a side
 /// reaching beyond twice the band has the full band). Runs `search` from the boundary within
-/// the region, to twice the band; distances in the search's unit.
+/// the region, to twice the band; distances in the search's unit. `components_needed` tells
+/// whether a side's unreached faces needed the region's connected components to be told apart.
 inline std::pair<double, double> band_half_widths(const Dual_graph& d, const std::vector<int>& label, int part,
                                                   const Refinement_region& r, double band_factor,
-                                                  Geodesic_search& search)
+                                                  Geodesic_search& search, bool& components_needed)
 {
+  components_needed = false;
   const std::size_t n = d.number_of_faces();
   const std::vector<char>& region = *r.region;
   const double band = band_factor * std::sqrt(r.part_area) / d.length_unit; // in the distances' unit
@@ -118,6 +121,7 @@ inline std::pair<double, double> band_half_widths(const Dual_graph& d, const std
       continue;
     }
     // Faces of the side the search did not reach: beyond the radius, or not connected at all.
+    components_needed = true;
     if(connected.empty()) {
       std::vector<int> component;
       dual_connected_components(d, component, region);
@@ -329,8 +333,10 @@ inline Refinement_report refine_in_region(const Dual_graph& d, std::vector<int>&
 {
   Refinement_report report;
   report.part = part;
+  w.components_needed = false;
   if(r.boundary.empty()) return report;
-  const std::pair<double, double> band = band_half_widths(d, label, part, r, p.band, w.search); // part, main
+  const std::pair<double, double> band =
+      band_half_widths(d, label, part, r, p.band, w.search, w.components_needed); // part, main
   const std::vector<double>& distance = w.search.distances();
 
   // The search region R_S and its nodes, by face index.

@@ -154,22 +154,15 @@ Band_graph band_graph(const TriangleMesh& tm, const Mesh_geometry& g, const Name
   return b;
 }
 
-// Whether the search of the refinement just made ran as it would on the whole mesh's dual graph:
-// it settled no node next to a face left out, and `band_half_widths` did not need the region's
-// connected components, which the band graph does not hold whole.
-inline bool searched_as_on_the_whole_mesh(const Band_graph& b, const Geodesic_search& search, const std::vector<int>& side,
-                                          const Refinement_region& r)
+// Whether the refinement just made with workspace `w` searched as it would on the whole mesh's
+// dual graph: it settled no node next to a face left out, and `band_half_widths` did not need
+// the region's connected components, which the band graph does not hold whole.
+inline bool searched_as_on_the_whole_mesh(const Band_graph& b, const Refinement_workspace& w)
 {
   if(b.closed) return true;
-  for(std::size_t f : search.settled())
+  for(std::size_t f : w.search.settled())
     if(b.next_to_outside[f]) return false;
-  if(search.exhausted()) return true;
-  std::size_t settled[2] = {0, 0}, reached[2] = {0, 0};
-  for(std::size_t f : search.settled()) ++settled[side[f] == 1 ? 1 : 0];
-  for(std::size_t f : search.reached()) ++reached[side[f] == 1 ? 1 : 0];
-  for(int s = 0; s < 2; ++s)
-    if(settled[s] != r.faces[s] && reached[s] == settled[s]) return false;
-  return true;
+  return !w.components_needed;
 }
 
 // Band faces (`band`, by index) of side 0 or 1 of `side` that no face of their side outside the
@@ -269,7 +262,7 @@ inline bool refine_transferred_boundaries(const Band_graph& b, const std::vector
         q.band = band / std::sqrt(r.part_area);
         std::vector<std::size_t> band_nodes;
         Refinement_report report = refine_in_region(d, side, 1, r, q, w, &band_nodes);
-        if(!searched_as_on_the_whole_mesh(b, w.search, side, r)) return false;
+        if(!searched_as_on_the_whole_mesh(b, w)) return false;
         join_islands(d, band_nodes, side, before, mark);
         report.part = static_cast<int>(l);
         report.moved_to_part = report.moved_to_main = 0;
