@@ -88,8 +88,10 @@ inline std::vector<char> faces_of_inward_shells(const Mesh_geometry& g)
   };
   // The triangles of `closed_triangles()`, in its order, without a copy of them.
   const auto for_each_triangle = [&g](const auto& use) {
-    for(const auto& f : g.faces)
+    for(std::size_t face = 0; face < g.faces.size(); ++face) {
+      const Face_vertex_lists::Face f = g.faces[face];
       for(std::size_t i = 1; i + 1 < f.size(); ++i) use(f[0], f[i], f[i + 1]);
+    }
     for(const auto& t : g.hole_patches) use(t[0], t[1], t[2]);
   };
   for_each_triangle([&](std::size_t a, std::size_t b, std::size_t c) {
@@ -125,7 +127,7 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
   if(iterations <= 0) return p;
   const std::size_t m = p.size();
   const std::size_t face_count = faces ? faces->size() : g.faces.size();
-  const auto face_ids = [&](std::size_t i) -> const std::vector<std::size_t>& { return g.faces[faces ? (*faces)[i] : i]; };
+  const auto face_ids = [&](std::size_t i) { return g.faces[faces ? (*faces)[i] : i]; };
   // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
   std::vector<std::size_t> first(m + 1, 0), neighbour;
   for(std::size_t face = 0; face < face_count; ++face)
@@ -190,7 +192,7 @@ inline double path_length_unit(const Mesh_geometry& g)
 
 /// Twice the area vector of the polygon `ids` of `points`, summed over its fan from the first
 /// vertex: the face's normal, and its area (half the length).
-inline std::array<double, 3> fan_normal(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3>>& points)
+inline std::array<double, 3> fan_normal(const Face_vertex_lists::Face& ids, const std::vector<std::array<double, 3>>& points)
 {
   std::array<double, 3> n = {{0, 0, 0}};
   const auto& p0 = points[ids[0]];
@@ -202,7 +204,7 @@ inline std::array<double, 3> fan_normal(const std::vector<std::size_t>& ids, con
 }
 
 /// The area of the polygon `ids` of `points` as `face_frames` has it (0 under three vertices).
-inline double face_area(const std::vector<std::size_t>& ids, const std::vector<std::array<double, 3>>& points)
+inline double face_area(const Face_vertex_lists::Face& ids, const std::vector<std::array<double, 3>>& points)
 {
   if(ids.size() < 3) return 0;
   const std::array<double, 3> n = fan_normal(ids, points);
@@ -229,7 +231,7 @@ inline Face_frames face_frames(const Mesh_geometry& geometry, const std::vector<
   frames.area.assign(n, 0.0);
   for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
     for(std::size_t f = begin; f < end; ++f) {
-      const auto& ids = geometry.faces[subset ? (*subset)[f] : f];
+      const Face_vertex_lists::Face ids = geometry.faces[subset ? (*subset)[f] : f];
       if(ids.size() < 3) continue;
       std::array<double, 3> c = {{0, 0, 0}}, nrm = fan_normal(ids, points);
       for(std::size_t v : ids)

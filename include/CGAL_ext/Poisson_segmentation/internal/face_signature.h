@@ -119,7 +119,7 @@ inline std::vector<double> face_signature(const Mesh_geometry& geometry, const s
 {
   std::vector<double> result(geometry.faces.size(), 0.0);
   for(std::size_t f = 0; f < geometry.faces.size(); ++f) {
-    const auto& ids = geometry.faces[f];
+    const auto ids = geometry.faces[f];
     if(ids.empty()) continue;
     double s = 0;
     for(std::size_t v : ids) s += vertex_values[v];

@@ -17,8 +17,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <initializer_list>
 #include <iterator>
 #include <limits>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -38,6 +41,55 @@ inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::ar
   return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
 
+/// The vertex indices of every face in one array, face by face: a vector per face cost 56 bytes
+/// per triangle (its header and a heap block), these 16 (the dragon's 871k faces: 49 -> 14 MB).
+class Face_vertex_lists
+{
+public:
+  /// One face's vertex indices, as a read-only range.
+  class Face
+  {
+  public:
+    Face(const std::uint32_t* begin, const std::uint32_t* end) : begin_(begin), end_(end) {}
+    const std::uint32_t* begin() const { return begin_; }
+    const std::uint32_t* end() const { return end_; }
+    std::size_t size() const { return static_cast<std::size_t>(end_ - begin_); }
+    bool empty() const { return begin_ == end_; }
+    std::size_t operator[](std::size_t i) const { return begin_[i]; }
+
+  private:
+    const std::uint32_t* begin_;
+    const std::uint32_t* end_;
+  };
+
+  std::size_t size() const { return first_.empty() ? 0 : first_.size() - 1; }
+  Face operator[](std::size_t f) const { return Face(vertex_.data() + first_[f], vertex_.data() + first_[f + 1]); }
+
+  /// Lists of `counts[f]` vertices for each face f, to be filled by `vertices_of`.
+  void allocate(const std::vector<std::size_t>& counts)
+  {
+    std::size_t total = 0;
+    for(std::size_t c : counts) total += c;
+    if(total > (std::numeric_limits<std::uint32_t>::max)())
+      throw std::length_error("the mesh has more than 2^32 - 1 vertex indices in its faces");
+    first_.assign(counts.size() + 1, 0);
+    for(std::size_t f = 0; f < counts.size(); ++f) first_[f + 1] = first_[f] + static_cast<std::uint32_t>(counts[f]);
+    vertex_.assign(total, 0);
+  }
+  /// The first of face f's slots, in the order of its vertices.
+  std::uint32_t* vertices_of(std::size_t f) { return vertex_.data() + first_[f]; }
+  /// Appends a face (a mesh built face by face; `allocate` lays out a whole mesh's at once).
+  void push_back(std::initializer_list<std::size_t> vertices)
+  {
+    for(std::size_t v : vertices) vertex_.push_back(static_cast<std::uint32_t>(v));
+    first_.push_back(static_cast<std::uint32_t>(vertex_.size()));
+  }
+
+private:
+  std::vector<std::uint32_t> first_{0}; // face f's indices are vertex_[first_[f]] to vertex_[first_[f + 1]]
+  std::vector<std::uint32_t> vertex_;
+};
+
 /// Points of the vertices (by vertex index), the faces as vertex index lists (by face index),
 /// and the bounding box. Coordinates are read with the traits' `Compute_x_3` and friends.
 /// Holes (border cycles) are closed for the inside test only: `hole_patches` fans each from the
@@ -45,7 +97,7 @@ inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::ar
 struct Mesh_geometry
 {
   std::vector<std::array<double, 3>> points;
-  std::vector<std::vector<std::size_t>> faces;
+  Face_vertex_lists faces;
   std::array<double, 3> lo = {{0, 0, 0}}, hi = {{0, 0, 0}};
   std::size_t number_of_holes = 0;                      // border cycles
   std::size_t number_of_border_edges = 0;               // edges on one face only
@@ -73,9 +125,11 @@ struct Mesh_geometry
   {
     std::vector<std::array<std::size_t, 3>> result;
     result.reserve(faces.size());
-    for(const auto& f : faces)
+    for(std::size_t face = 0; face < faces.size(); ++face) {
+      const Face_vertex_lists::Face f = faces[face];
       for(std::size_t i = 1; i + 1 < f.size(); ++i)
         result.push_back({{f[0], f[i], f[i + 1]}});
+    }
     return result;
   }
 
@@ -117,7 +171,7 @@ inline std::vector<double> face_areas(const Mesh_geometry& g)
 {
   std::vector<double> area(g.faces.size(), 0.0);
   for(std::size_t f = 0; f < g.faces.size(); ++f) {
-    const auto& ids = g.faces[f];
+    const Face_vertex_lists::Face ids = g.faces[f];
     for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
       const auto c = cross(sub(g.points[ids[i]], g.points[ids[0]]), sub(g.points[ids[i + 1]], g.points[ids[0]]));
       area[f] += 0.5 * std::sqrt(dot3(c, c));
@@ -195,13 +249,19 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
       g.hi[a] = (std::max)(g.hi[a], q[a]);
     }
   }
-  g.faces.resize(num_faces(tm));
+  if(g.points.size() > (std::numeric_limits<std::uint32_t>::max)())
+    throw std::length_error("the mesh has more than 2^32 - 1 vertices");
+  std::vector<std::size_t> counts(num_faces(tm), 0);
   for(auto f : faces(tm)) {
     const std::size_t id = static_cast<std::size_t>(get(fim, f));
-    if(id >= g.faces.size()) g.faces.resize(id + 1);
+    if(id >= counts.size()) counts.resize(id + 1, 0); // indices with holes (removed elements)
     const auto around = CGAL::vertices_around_face(halfedge(f, tm), tm);
-    g.faces[id].reserve(static_cast<std::size_t>(std::distance(around.begin(), around.end()))); // not 4 for 3
-    for(auto v : around) g.faces[id].push_back(static_cast<std::size_t>(get(vim, v)));
+    counts[id] = static_cast<std::size_t>(std::distance(around.begin(), around.end()));
+  }
+  g.faces.allocate(counts);
+  for(auto f : faces(tm)) {
+    std::uint32_t* slot = g.faces.vertices_of(static_cast<std::size_t>(get(fim, f)));
+    for(auto v : CGAL::vertices_around_face(halfedge(f, tm), tm)) *slot++ = static_cast<std::uint32_t>(get(vim, v));
   }
   close_holes(tm, vim, g);
   return g;

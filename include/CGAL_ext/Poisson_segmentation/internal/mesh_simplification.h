@@ -244,7 +244,7 @@ inline std::vector<std::size_t> nearest_surviving_faces(const Simplified_surface
   std::vector<std::size_t> nearest(n, 0);
   for_each_range(n, threads, 20000, [&](std::size_t begin, std::size_t end, std::size_t) {
     for(std::size_t f = begin; f < end; ++f) {
-      const auto& corners = g.faces[f];
+      const auto corners = g.faces[f];
       // The copy was made face for face from `g`: face f of the mesh is face f of the copy.
       if(!m.is_removed(Face(static_cast<Simplified_surface::size_type>(f)))) {
         nearest[f] = f;
@@ -285,7 +285,7 @@ inline bool simplified_copy(const Mesh_geometry& g, std::size_t target_faces, un
             static_cast<Simplified_surface::size_type>(g.faces.size()));
   for(const auto& p : g.points) m.add_vertex(Simplification_kernel::Point_3(p[0], p[1], p[2]));
   for(std::size_t f = 0; f < g.faces.size(); ++f) {
-    const auto& c = g.faces[f];
+    const auto c = g.faces[f];
     if(c.size() != 3) return false;
     const Face added = m.add_face(Vertex(static_cast<Simplified_surface::size_type>(c[0])),
                                   Vertex(static_cast<Simplified_surface::size_type>(c[1])),

@@ -88,8 +88,8 @@ inline void move_to_principal_frame(Mesh_geometry& g)
   // The box of the faces' vertices (points that no face uses do not move the grid).
   g.lo.fill(std::numeric_limits<double>::infinity());
   g.hi.fill(-std::numeric_limits<double>::infinity());
-  for(const auto& f : g.faces)
-    for(std::size_t v : f)
+  for(std::size_t f = 0; f < g.faces.size(); ++f)
+    for(std::size_t v : g.faces[f])
       for(int i = 0; i < 3; ++i) {
         g.lo[i] = (std::min)(g.lo[i], g.points[v][i]);
         g.hi[i] = (std::max)(g.hi[i], g.points[v][i]);

@@ -24,6 +24,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <numeric>
 #include <sstream>
 #include <string>
@@ -51,17 +52,20 @@ inline void extract_component(const Dual_graph& d, const Mesh_geometry& g, const
   restrict_dual_graph(d, faces, local_face, p.dual);
   const std::size_t m = faces.size();
   p.geometry = Mesh_geometry();
-  p.geometry.faces.resize(m);
+  std::vector<std::size_t> counts(m);
+  for(std::size_t i = 0; i < m; ++i) counts[i] = g.faces[faces[i]].size();
+  p.geometry.faces.allocate(counts);
   p.signature.resize(m);
   std::vector<std::size_t> used;
   for(std::size_t i = 0; i < m; ++i) {
+    std::uint32_t* slot = p.geometry.faces.vertices_of(i);
     for(std::size_t v : g.faces[faces[i]]) {
       if(local_vertex[v] == 0) {
         used.push_back(v);
         p.geometry.points.push_back(g.points[v]);
         local_vertex[v] = p.geometry.points.size(); // 1-based: 0 is "not seen"
       }
-      p.geometry.faces[i].push_back(local_vertex[v] - 1);
+      *slot++ = static_cast<std::uint32_t>(local_vertex[v] - 1);
     }
     p.signature[i] = signature[faces[i]];
   }
