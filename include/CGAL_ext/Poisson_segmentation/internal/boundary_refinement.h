@@ -172,12 +172,6 @@ inline void build_flow_network(const Dual_graph& d, const std::vector<int>& labe
     });
   const double avg_cost = edge_count ? cost_sum / edge_count : 0;
   const double avg_length = edge_count ? length_sum / edge_count : 1;
-  const auto deepest = [&](int side) {
-    std::size_t best = faces.size();
-    for(std::size_t i = 0; i < faces.size(); ++i)
-      if(label[faces[i]] == side && (best == faces.size() || distance[faces[i]] > distance[faces[best]])) best = i;
-    return best;
-  };
   bool source_rim = false, sink_rim = false;
   for(char r : rim) {
     source_rim |= (r & 1) != 0;
@@ -190,8 +184,10 @@ inline void build_flow_network(const Dual_graph& d, const std::vector<int>& labe
     if(rim[i] & 1) tied.emplace_back(i, source);
     if(rim[i] & 2) tied.emplace_back(i, sink);
   }
-  const auto anchor = [&](int side, std::size_t terminal) {
-    const std::size_t best = deepest(side);
+  const auto anchor = [&](int side, std::size_t terminal) { // the side's deepest band face
+    std::size_t best = faces.size();
+    for(std::size_t i = 0; i < faces.size(); ++i)
+      if(label[faces[i]] == side && (best == faces.size() || distance[faces[i]] > distance[faces[best]])) best = i;
     if(best < faces.size()) tied.emplace_back(best, terminal);
   };
   if(!source_rim) anchor(part, source);

@@ -21,7 +21,6 @@
 #include <initializer_list>
 #include <iterator>
 #include <limits>
-#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -41,8 +40,8 @@ inline std::array<double, 3> cross(const std::array<double, 3>& a, const std::ar
   return {{a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}};
 }
 
-/// The vertex indices of every face in one array, face by face: a vector per face cost 56 bytes
-/// per triangle (its header and a heap block), these 16 (the dragon's 871k faces: 49 -> 14 MB).
+/// The vertex indices of every face in one array, face by face, 32 bits each: 16 bytes a
+/// triangle with its offset, where a vector per face takes 56 (its header and a heap block).
 class Face_vertex_lists
 {
 public:
@@ -71,7 +70,7 @@ public:
     std::size_t total = 0;
     for(std::size_t c : counts) total += c;
     if(total > (std::numeric_limits<std::uint32_t>::max)())
-      throw std::length_error("the mesh has more than 2^32 - 1 vertex indices in its faces");
+      throw Invalid_input_error("the mesh has more than 2^32 - 1 vertex indices in its faces");
     first_.assign(counts.size() + 1, 0);
     for(std::size_t f = 0; f < counts.size(); ++f) first_[f + 1] = first_[f] + static_cast<std::uint32_t>(counts[f]);
     vertex_.assign(total, 0);
@@ -250,7 +249,7 @@ Mesh_geometry read_mesh_geometry(const TriangleMesh& tm, const NamedParameters& 
     }
   }
   if(g.points.size() > (std::numeric_limits<std::uint32_t>::max)())
-    throw std::length_error("the mesh has more than 2^32 - 1 vertices");
+    throw Invalid_input_error("the mesh has more than 2^32 - 1 vertices");
   std::vector<std::size_t> counts(num_faces(tm), 0);
   for(auto f : faces(tm)) {
     const std::size_t id = static_cast<std::size_t>(get(fim, f));
