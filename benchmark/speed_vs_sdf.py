@@ -83,7 +83,10 @@ def draw(rows, path):
 
 def main():
     args = sys.argv[1:]
-    if args and args[0] == "--batch":
+    if not args or args[0] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if args else 2)
+    if args[0] == "--batch":
         batch(int(args[1]), args[2], args[3:])
         return
     repeat, markdown, sdf_max_faces, plot = 3, None, None, None
@@ -96,6 +99,8 @@ def main():
     if "--markdown" in args:
         i = args.index("--markdown"); markdown = args[i + 1]; del args[i:i + 2]
     tool, meshes = args[0], args[1:]
+    if not meshes:
+        sys.exit("speed_vs_sdf.py: no mesh given (--help for the usage)")
     tmp = tempfile.mkdtemp()
     rows = []
     try:

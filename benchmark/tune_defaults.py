@@ -20,13 +20,13 @@ from collections import defaultdict
 
 FOLDS = 5
 SWEEP = [
-    "| --exit-threshold 0.2 | --exit-threshold 0.3 | --exit-threshold 0.35",
-    "| --part-exit-threshold 0.3 | --part-exit-threshold 0.5 | --part-exit-threshold 0.6",
+    "| --exit-threshold 0.15 | --exit-threshold 0.25",
+    "| --part-exit-threshold 0.3 | --part-exit-threshold 0.5",
     "| --concave-share 0 | --concave-share 0.2 | --concave-share 0.4",
-    "| --cut-window 0 | --cut-window 0.05 | --cut-window 0.2",
+    "| --cut-window 0 | --cut-window 0.2",
     "| --core-region-slack 0 | --core-region-slack 0.5",
     "| --min-part-size 0.005 | --min-part-size 0.02",
-    "| --band 0.15 | --band 0.45",
+    "| --band 0.3 | --band 0.6",
     "| --resolution 48 | --resolution 80",
     "| --grids 1 | --grids 3 | --grids 7",
     "| --depth 1 | --depth 3",

@@ -195,6 +195,33 @@ TEST(Segmentation, TheCreaseTestsDenoisingKeepsFlatFacesFlatAndSmoothsNoise)
   EXPECT_NEAR(mean_after, mean_before, 0.01);
 }
 
+TEST(Segmentation, TheCreaseTestDenoisesANoisyMeshMoreAndAScaledCopyAlike)
+{
+  // Vertex noise along the radii of a sphere of edge length 0.07: none, 2% and 15% of an edge.
+  const auto sphere = tools::make_icosphere({{0, 0, 0}}, 1.0, 4);
+  const auto with_noise = [&](double sigma, double scale, double shift) {
+    std::mt19937 rng(11);
+    std::normal_distribution<double> noise(0.0, sigma);
+    CGAL_ext::internal::Mesh_geometry g;
+    for(const auto& q : sphere.points) {
+      const double r = 1 + (sigma > 0 ? noise(rng) : 0.0), len = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+      g.points.push_back({{scale * q[0] * r / len + shift, scale * q[1] * r / len - shift, scale * q[2] * r / len}});
+    }
+    for(const auto& t : sphere.triangles) g.faces.push_back({t[0], t[1], t[2]});
+    return g;
+  };
+  using CGAL_ext::internal::crease_denoising_steps;
+  const int least = CGAL_ext::defaults::crease_denoising_steps, most = CGAL_ext::defaults::max_crease_denoising_steps;
+  EXPECT_EQ(crease_denoising_steps(with_noise(0, 1, 0)), least);
+  const int slight = crease_denoising_steps(with_noise(0.0014, 1, 0));
+  const int strong = crease_denoising_steps(with_noise(0.01, 1, 0));
+  EXPECT_EQ(slight, least);
+  EXPECT_GT(strong, least);
+  EXPECT_LE(strong, most);
+  // A ratio of lengths: the same steps for a copy scaled by 1000 and moved, on any thread count.
+  EXPECT_EQ(crease_denoising_steps(with_noise(0.01, 1000, 3000), 2), strong);
+}
+
 TEST(Segmentation, TheCreaseTestOnTheBranchAgreesWithAWholeMeshRefinement)
 {
   // The crease test refines a branch on the branch and its band only; a copy of the labels

@@ -33,7 +33,8 @@ tools::Json_object json_report(const Options& o, const Mesh_result& r)
         .add("consensus_grids", static_cast<int>(stats.consensus_grids))
         .add("consensus_resolution", stats.consensus_resolution)
         .add("consensus_spread", stats.consensus_spread)
-        .add("simplified_faces", stats.simplified_faces);
+        .add("simplified_faces", stats.simplified_faces)
+        .add("crease_denoising_steps", stats.crease_denoising_steps);
   j.add("resolution", segmented ? stats.voxel_resolution : sig.resolution)
       .add("grid", std::vector<int>(sig.grid_size, sig.grid_size + 3))
       .add("voxel_size", sig.voxel_size)

@@ -167,6 +167,7 @@ py::object segment(const py::handle& vertices, const py::handle& faces, const Pa
     stats["decomposition_steps"] = statistics.decomposition_steps;
     stats["levels"] = statistics.levels;
     stats["seconds_dual_graph"] = statistics.seconds_dual_graph;
+    stats["crease_denoising_steps"] = statistics.crease_denoising_steps;
     stats["seconds_decomposition"] = statistics.seconds_decomposition;
     stats["seconds_refinement"] = statistics.seconds_refinement;
     stats["consensus_grids"] = statistics.consensus_grids;

@@ -340,7 +340,18 @@ constexpr double concave_crease_degrees = 5;
 /// 5-fold cross-validation (doc/measurements.md, "The crease test").
 constexpr double concave_turning_degrees = 15;
 constexpr double concave_turning_window = 0.05;
+/// The least number of pairs of Taubin's steps that denoise the surface of the crease test (and
+/// of the refinement's cost and the geodesics). A noisier mesh gets more
+/// (`crease_noise_ratio`).
 constexpr int crease_denoising_steps = 6;
+/// A mesh whose vertices one pair of Taubin's steps moves by more than this fraction of its edge
+/// length (medians over the mesh) is noisy: it gets `crease_denoising_steps` times its ratio to
+/// this, at most `max_crease_denoising_steps` pairs, so that noise of a tenth of an edge does not
+/// crease a wall where the clean mesh has none. The 190 development meshes of the PSB lie below
+/// it but two (0.000-0.010); their copies with vertex noise of 0.1% of the diagonal at
+/// 0.016-0.045 (doc/measurements.md, "Denoising by the mesh's own noise").
+constexpr double crease_noise_ratio = 0.012;
+constexpr int max_crease_denoising_steps = 24;
 /// No part may take more than this fraction of its connected component.
 constexpr double max_part_fraction = 0.5;
 constexpr bool refine_boundaries = true;

@@ -99,6 +99,9 @@ struct Poisson_segmentation_statistics
   double exit_threshold = 0;                   ///< the first level's threshold (`exit_threshold`, likewise)
   int levels = 0;                              ///< the deepest level with a part
   double seconds_dual_graph = 0;               ///< building the dual graph
+  /// Pairs of Taubin's steps that denoised the surface of the crease test: 6, more on a noisy
+  /// mesh (`defaults::crease_noise_ratio`); for a mesh decomposed on a simplified copy, the copy's.
+  int crease_denoising_steps = 0;
   double seconds_decomposition = 0;            ///< the coarse decomposition, all components
   double seconds_refinement = 0;               ///< the graph-cut refinement and the clean-up
   std::size_t consensus_grids = 1;             ///< grids whose segmentations voted (`consensus_grids`)

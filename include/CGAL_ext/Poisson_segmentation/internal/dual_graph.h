@@ -51,6 +51,7 @@ struct Dual_graph
   std::vector<std::array<double, 3>> centroid, normal;
   std::vector<double> area;
   double length_unit = 1; ///< of the edges' lengths and so of geodesic distances (`path_length_unit`)
+  int crease_denoising_steps = 0; ///< pairs of Taubin's steps of the denoised surface (`crease_denoising_steps()`)
   /// Per edge (by the graph's edge index), the distance between its faces' centroids (on the
   /// denoised surface with `denoised_geodesics`), a whole number of `length_unit` (so 4 bytes
   /// suffice). Apart from the edges' other values, which the searches do not read.
@@ -174,6 +175,41 @@ inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g
     p.swap(next);
   }
   return p;
+}
+
+/// The pairs of Taubin's steps for the crease test's surface (`crease_noise_ratio`): the median
+/// distance by which one pair moves a vertex, over the median edge length, read as noise above
+/// `crease_noise_ratio` (one pair leaves a smooth surface's curvature, and a flat face, where
+/// they are; it takes out what varies from vertex to vertex). A ratio of lengths: the same for a
+/// turned, moved or scaled copy.
+inline int crease_denoising_steps(const Mesh_geometry& g, unsigned threads = 1)
+{
+  const int least = defaults::crease_denoising_steps;
+  if(g.points.empty()) return least;
+  const std::vector<std::array<double, 3>> moved = denoised_points(g, 1, threads);
+  std::vector<double> displacement(g.points.size()), edge;
+  for(std::size_t v = 0; v < g.points.size(); ++v) {
+    const auto d = sub(moved[v], g.points[v]);
+    displacement[v] = std::sqrt(dot3(d, d));
+  }
+  edge.reserve(3 * g.faces.size());
+  for(std::size_t f = 0; f < g.faces.size(); ++f) {
+    const Face_vertex_lists::Face ids = g.faces[f];
+    for(std::size_t i = 0; i < ids.size(); ++i) {
+      const auto e = sub(g.points[ids[i]], g.points[ids[(i + 1) % ids.size()]]);
+      edge.push_back(std::sqrt(dot3(e, e)));
+    }
+  }
+  const auto median = [](std::vector<double>& x) {
+    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+    return x[x.size() / 2];
+  };
+  if(edge.empty()) return least;
+  const double edge_length = median(edge);
+  const double ratio = edge_length > 0 ? median(displacement) / edge_length : 0.0;
+  if(!(ratio > defaults::crease_noise_ratio)) return least;
+  const double steps = least * ratio / defaults::crease_noise_ratio;
+  return static_cast<int>((std::min)(static_cast<double>(defaults::max_crease_denoising_steps), std::nearbyint(steps)));
 }
 
 /// The unit in which the dual graph's lengths are counted: 2^-26 of the box's diagonal. Geodesic
@@ -357,8 +393,10 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   }
   // The same faces on the denoised surface, each normal turned as the face's own. For a subset,
   // the surface is denoised on the faces around it as far as the steps carry a vertex's
-  // neighbours' positions, which then move as on the whole mesh.
-  const int steps = defaults::crease_denoising_steps;
+  // neighbours' positions, which then move as on the whole mesh; by the least number of steps,
+  // as the subset's bands are too narrow to tell noise (and more steps would widen them).
+  const int steps = subset ? defaults::crease_denoising_steps : crease_denoising_steps(geometry, threads);
+  d.crease_denoising_steps = steps;
   const std::vector<std::size_t> around = subset ? faces_around(tm, np, geometry, *subset, 2 * steps + 1)
                                                  : std::vector<std::size_t>();
   const std::vector<std::array<double, 3>> denoised_vertices =

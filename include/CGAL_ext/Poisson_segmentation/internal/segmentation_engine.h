@@ -148,7 +148,9 @@ std::vector<int> segment_components(const TriangleMesh& tm, const Poisson_signat
   std::vector<int> component;
   const std::size_t components = dual_connected_components(dual, component, real_face);
   stats.seconds_dual_graph = seconds_since(start);
-  report("dual graph: ", n, " faces, ", components, " connected components, ", stats.seconds_dual_graph, " s");
+  stats.crease_denoising_steps = dual.crease_denoising_steps;
+  report("dual graph: ", n, " faces, ", components, " connected components, ", dual.crease_denoising_steps,
+         " pairs of denoising steps, ", stats.seconds_dual_graph, " s");
 
   // Components largest first; among equals, the one with the smallest face index.
   std::vector<std::vector<std::size_t>> faces_of(components);
