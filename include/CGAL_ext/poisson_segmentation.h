@@ -103,7 +103,7 @@ namespace CGAL_ext {
 ///     \cgalParamDefault{0.1}
 ///   \cgalParamNEnd
 ///   \cgalParamNBegin{concave_cut_share}
-///     \cgalParamDescription{(experimental) with `ALL_BRANCHES`: a cut is kept only when, once the graph cut has refined it against the main part, at least this share of its boundary (by length) lies on concave creases: edges folded inwards by more than 5 degrees on the mesh denoised by six pairs of Taubin's steps along the normals (the minima rule), or when the surface turns inwards across the cut by at least 15 degrees (`defaults::concave_turning_degrees`); a refused branch stays in the main part and the search goes on to the next far face; 0 turns the test off (the paper)}
+///     \cgalParamDescription{(experimental) with `ALL_BRANCHES`: a cut is kept only when, once the graph cut has refined it against the main part, at least this share of its boundary (by length) lies on concave creases: edges folded inwards by more than 5 degrees on the mesh denoised by six pairs of Taubin's steps along the normals, more on a noisy mesh (`defaults::crease_noise_ratio`; the minima rule), or when the surface turns inwards across the cut by at least 15 degrees (`defaults::concave_turning_degrees`); a refused branch stays in the main part and the search goes on to the next far face; 0 turns the test off (the paper)}
 ///     \cgalParamType{double, in [0, 1]}
 ///     \cgalParamDefault{0.3}
 ///   \cgalParamNEnd
