@@ -122,6 +122,7 @@ inline void restrict_dual_graph(const Dual_graph& d, const std::vector<std::size
   sub.normal.resize(m);
   sub.area.resize(m);
   sub.length_unit = d.length_unit;
+  sub.crease_denoising_steps = d.crease_denoising_steps;
   // Counted first, so that the edge lists are allocated once at their size: at this stage they
   // set the peak memory.
   std::size_t edges = 0;
