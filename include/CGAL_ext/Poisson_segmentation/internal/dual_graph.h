@@ -112,84 +112,109 @@ inline std::vector<char> faces_of_inward_shells(const Mesh_geometry& g)
   return inward;
 }
 
-/// The points after `iterations` pairs of Taubin's steps (lambda 0.5, mu -0.53, each towards the
+/// The mesh's points moved by pairs of Taubin's steps (lambda 0.5, mu -0.53, each towards the
 /// mean of the vertex's neighbours along its polygons' edges), each step along the vertex's
 /// normal only: a low-pass filter that removes noise along the normals and keeps a flat face
 /// flat however irregular its triangles (free steps drift along the surface and fold CAD faces
 /// into false creases). The creases judged by the crease test are this surface's. Each step's
 /// vertices are moved on up to `threads` threads, the same points for any count. With `faces`
 /// (indices, ascending), the surface of those faces alone: a vertex all of whose faces are
-/// among them, and whose neighbours' are too, and so on `2 iterations` rings out, moves as it
-/// does on the whole mesh; vertices of no such face stay put.
+/// among them, and whose neighbours' are too, and so on twice the pairs in rings out, moves as
+/// it does on the whole mesh; vertices of no such face stay put. The pairs can be made a few at a
+/// time (`run`): the points are those of all the pairs made in one go.
+class Normal_taubin_smoother
+{
+public:
+  Normal_taubin_smoother(const Mesh_geometry& g, unsigned threads, const std::vector<std::size_t>* faces)
+    : m_points(g.points), m_threads(threads)
+  {
+    const std::size_t m = m_points.size();
+    const std::size_t face_count = faces ? faces->size() : g.faces.size();
+    const auto face_ids = [&](std::size_t i) { return g.faces[faces ? (*faces)[i] : i]; };
+    // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
+    m_first.assign(m + 1, 0);
+    for(std::size_t face = 0; face < face_count; ++face)
+      if(face_ids(face).size() >= 3)
+        for(std::size_t v : face_ids(face)) m_first[v + 1] += 2;
+    for(std::size_t v = 0; v < m; ++v) m_first[v + 1] += m_first[v];
+    m_neighbour.resize(m_first[m]);
+    std::vector<std::size_t> fill(m_first.begin(), m_first.end() - 1);
+    m_normal.assign(m, {{0, 0, 0}});
+    for(std::size_t face = 0; face < face_count; ++face) {
+      const auto ids = face_ids(face);
+      if(ids.size() < 3) continue;
+      for(std::size_t i = 0; i < ids.size(); ++i) {
+        m_neighbour[fill[ids[i]]++] = ids[(i + 1) % ids.size()];
+        m_neighbour[fill[ids[i]]++] = ids[(i + ids.size() - 1) % ids.size()];
+      }
+      for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
+        const auto t = cross(sub(m_points[ids[i]], m_points[ids[0]]), sub(m_points[ids[i + 1]], m_points[ids[0]]));
+        for(std::size_t v : ids)
+          for(int a = 0; a < 3; ++a) m_normal[v][a] += t[a];
+      }
+    }
+    for(auto& n : m_normal) {
+      const double len = std::sqrt(dot3(n, n));
+      if(len > 0)
+        for(double& c : n) c /= len;
+    }
+    m_next.resize(m);
+  }
+
+  /// Moves the points by `pairs` more pairs of steps (along the normals of the points given).
+  void run(int pairs)
+  {
+    const std::size_t m = m_points.size();
+    for(int step = 0; step < 2 * pairs; ++step) {
+      const double factor = step % 2 == 0 ? 0.5 : -0.53;
+      for_each_range(m, m_threads, 50000, [&](std::size_t begin, std::size_t end, std::size_t) {
+        for(std::size_t v = begin; v < end; ++v) {
+          m_next[v] = m_points[v];
+          if(m_first[v] == m_first[v + 1]) continue;
+          std::array<double, 3> mean = {{0, 0, 0}};
+          for(std::size_t k = m_first[v]; k < m_first[v + 1]; ++k)
+            for(int a = 0; a < 3; ++a) mean[a] += m_points[m_neighbour[k]][a];
+          const double count = static_cast<double>(m_first[v + 1] - m_first[v]);
+          double along = 0;
+          for(int a = 0; a < 3; ++a) along += (mean[a] / count - m_points[v][a]) * m_normal[v][a];
+          for(int a = 0; a < 3; ++a) m_next[v][a] += factor * along * m_normal[v][a];
+        }
+      });
+      m_points.swap(m_next);
+    }
+  }
+
+  const std::vector<std::array<double, 3>>& points() const { return m_points; }
+  std::vector<std::array<double, 3>> take_points() { return std::move(m_points); }
+
+private:
+  std::vector<std::array<double, 3>> m_points, m_next, m_normal;
+  std::vector<std::size_t> m_first, m_neighbour;
+  unsigned m_threads;
+};
+
+/// The points after `iterations` pairs of steps (`Normal_taubin_smoother`).
 inline std::vector<std::array<double, 3>> denoised_points(const Mesh_geometry& g, int iterations, unsigned threads = 1,
                                                           const std::vector<std::size_t>* faces = nullptr)
 {
-  std::vector<std::array<double, 3>> p = g.points;
-  if(iterations <= 0) return p;
-  const std::size_t m = p.size();
-  const std::size_t face_count = faces ? faces->size() : g.faces.size();
-  const auto face_ids = [&](std::size_t i) { return g.faces[faces ? (*faces)[i] : i]; };
-  // Neighbours in compressed rows, one entry per polygon edge (an interior edge twice).
-  std::vector<std::size_t> first(m + 1, 0), neighbour;
-  for(std::size_t face = 0; face < face_count; ++face)
-    if(face_ids(face).size() >= 3)
-      for(std::size_t v : face_ids(face)) first[v + 1] += 2;
-  for(std::size_t v = 0; v < m; ++v) first[v + 1] += first[v];
-  neighbour.resize(first[m]);
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
-  std::vector<std::array<double, 3>> normal(m, {{0, 0, 0}});
-  for(std::size_t face = 0; face < face_count; ++face) {
-    const auto& ids = face_ids(face);
-    if(ids.size() < 3) continue;
-    for(std::size_t i = 0; i < ids.size(); ++i) {
-      neighbour[fill[ids[i]]++] = ids[(i + 1) % ids.size()];
-      neighbour[fill[ids[i]]++] = ids[(i + ids.size() - 1) % ids.size()];
-    }
-    for(std::size_t i = 1; i + 1 < ids.size(); ++i) {
-      const auto t = cross(sub(p[ids[i]], p[ids[0]]), sub(p[ids[i + 1]], p[ids[0]]));
-      for(std::size_t v : ids)
-        for(int a = 0; a < 3; ++a) normal[v][a] += t[a];
-    }
-  }
-  for(auto& n : normal) {
-    const double len = std::sqrt(dot3(n, n));
-    if(len > 0)
-      for(double& c : n) c /= len;
-  }
-  std::vector<std::array<double, 3>> next(m);
-  for(int step = 0; step < 2 * iterations; ++step) {
-    const double factor = step % 2 == 0 ? 0.5 : -0.53;
-    for_each_range(m, threads, 50000, [&](std::size_t begin, std::size_t end, std::size_t) {
-      for(std::size_t v = begin; v < end; ++v) {
-        next[v] = p[v];
-        if(first[v] == first[v + 1]) continue;
-        std::array<double, 3> mean = {{0, 0, 0}};
-        for(std::size_t k = first[v]; k < first[v + 1]; ++k)
-          for(int a = 0; a < 3; ++a) mean[a] += p[neighbour[k]][a];
-        const double count = static_cast<double>(first[v + 1] - first[v]);
-        double along = 0;
-        for(int a = 0; a < 3; ++a) along += (mean[a] / count - p[v][a]) * normal[v][a];
-        for(int a = 0; a < 3; ++a) next[v][a] += factor * along * normal[v][a];
-      }
-    });
-    p.swap(next);
-  }
-  return p;
+  if(iterations <= 0) return g.points;
+  Normal_taubin_smoother smoother(g, threads, faces);
+  smoother.run(iterations);
+  return smoother.take_points();
 }
 
-/// The pairs of Taubin's steps for the crease test's surface (`crease_noise_ratio`): the median
-/// distance by which one pair moves a vertex, over the median edge length, read as noise above
-/// `crease_noise_ratio` (one pair leaves a smooth surface's curvature, and a flat face, where
-/// they are; it takes out what varies from vertex to vertex). A ratio of lengths: the same for a
-/// turned, moved or scaled copy.
-inline int crease_denoising_steps(const Mesh_geometry& g, unsigned threads = 1)
+/// The pairs of Taubin's steps for the crease test's surface (`crease_noise_ratio`), from the
+/// points `after_one_pair` of `g`'s after one pair: the median distance by which that pair moved a
+/// vertex, over the median edge length, read as noise above `crease_noise_ratio` (one pair
+/// leaves a smooth surface's curvature, and a flat face, where they are; it takes out what
+/// varies from vertex to vertex). A ratio of lengths: the same for a turned, moved or scaled copy.
+inline int crease_denoising_steps(const Mesh_geometry& g, const std::vector<std::array<double, 3>>& after_one_pair)
 {
   const int least = defaults::crease_denoising_steps;
   if(g.points.empty()) return least;
-  const std::vector<std::array<double, 3>> moved = denoised_points(g, 1, threads);
   std::vector<double> displacement(g.points.size()), edge;
   for(std::size_t v = 0; v < g.points.size(); ++v) {
-    const auto d = sub(moved[v], g.points[v]);
+    const auto d = sub(after_one_pair[v], g.points[v]);
     displacement[v] = std::sqrt(dot3(d, d));
   }
   edge.reserve(3 * g.faces.size());
@@ -210,6 +235,12 @@ inline int crease_denoising_steps(const Mesh_geometry& g, unsigned threads = 1)
   if(!(ratio > defaults::crease_noise_ratio)) return least;
   const double steps = least * ratio / defaults::crease_noise_ratio;
   return static_cast<int>((std::min)(static_cast<double>(defaults::max_crease_denoising_steps), std::nearbyint(steps)));
+}
+
+/// The same, one pair of steps made here.
+inline int crease_denoising_steps(const Mesh_geometry& g, unsigned threads = 1)
+{
+  return crease_denoising_steps(g, denoised_points(g, 1, threads));
 }
 
 /// The unit in which the dual graph's lengths are counted: 2^-26 of the box's diagonal. Geodesic
@@ -395,12 +426,16 @@ Dual_graph build_dual_graph(const TriangleMesh& tm, const Mesh_geometry& geometr
   // the surface is denoised on the faces around it as far as the steps carry a vertex's
   // neighbours' positions, which then move as on the whole mesh; by the least number of steps,
   // as the subset's bands are too narrow to tell noise (and more steps would widen them).
-  const int steps = subset ? defaults::crease_denoising_steps : crease_denoising_steps(geometry, threads);
-  d.crease_denoising_steps = steps;
+  // The whole mesh's first pair of steps tells its noise, and the steps go on from there.
+  int steps = defaults::crease_denoising_steps;
   const std::vector<std::size_t> around = subset ? faces_around(tm, np, geometry, *subset, 2 * steps + 1)
                                                  : std::vector<std::size_t>();
-  const std::vector<std::array<double, 3>> denoised_vertices =
-      denoised_points(geometry, steps, threads, subset ? &around : nullptr);
+  Normal_taubin_smoother smoother(geometry, threads, subset ? &around : nullptr);
+  smoother.run(1);
+  if(!subset) steps = crease_denoising_steps(geometry, smoother.points());
+  smoother.run(steps - 1);
+  d.crease_denoising_steps = steps;
+  const std::vector<std::array<double, 3>> denoised_vertices = smoother.take_points();
   const Face_frames denoised = face_frames(geometry, denoised_vertices, &own.normal, threads, subset);
   d.centroid = std::move(own.centroid);
   d.normal = std::move(own.normal);
